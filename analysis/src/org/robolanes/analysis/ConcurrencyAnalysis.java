@@ -1,0 +1,356 @@
+package org.robolanes.analysis;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.robolanes.Action;
+import org.robolanes.ActionDefinition;
+import org.robolanes.ResourceComponent;
+import org.robolanes.Sequence;
+import org.robolanes.Variable;
+import org.robolanes.VariableReference;
+import org.robolanes.analysis.ConcurrencyReport.Cycle;
+import org.robolanes.analysis.ConcurrencyReport.DataRace;
+import org.robolanes.analysis.ConcurrencyReport.ForbiddenOverlap;
+import org.robolanes.analysis.ConcurrencyReport.RedundantDependency;
+import org.robolanes.analysis.ConcurrencyReport.UninitializedRead;
+import org.robolanes.analysis.ConcurrencyReport.UnorderedOnResource;
+
+/**
+ * Finds what can go wrong when the actions of a sequence run in parallel.
+ * <p>
+ * <em>Happens-before</em> (hb) is the transitive closure of {@code after}. With {@code repeat}, an
+ * iteration starts only when the previous one finished, so one iteration is analysed. Two actions
+ * <em>may overlap</em> iff neither hb the other and their resources differ.
+ * <p>
+ * Reachability is computed once per sequence, never per pair by search: the components of the
+ * dependency graph are taken in topological order, 64 at a time (a <em>block</em> of sources), and one
+ * forward sweep over the graph sets, for every component, a 64-bit word saying which of those 64
+ * reach it. The sources of the block are also gathered into 64-bit masks per lane, per definition and
+ * per variable; every later action then answers each rule with a few mask operations, whatever the
+ * number of pairs. Time is O((n + e) n / 64), memory O(n).
+ * <p>
+ * Actions on a cycle never start, so nothing is said about their order or overlaps: the cycle
+ * is reported, and the rest follows once it is broken.
+ */
+public class ConcurrencyAnalysis {
+
+	public ConcurrencyReport analyse(Sequence sequence) {
+		return new Run(sequence).report();
+	}
+
+	/** The state of one analysis; actions are indices into the dependency graph. */
+	private static final class Run {
+
+		private final DependencyGraph graph;
+		private final int[] component;
+		/** Per component: its action, or -1 for a cycle (whose actions are left out of every rule). */
+		private final int[] actionOfComponent;
+
+		/** Per action: the index of its lane and of its definition, or -1 if unresolved. */
+		private final int[] lane;
+		private final int[] definition;
+		private final int laneCount;
+		/** Per definition: the definitions it excludes (always of another resource). */
+		private final int[][] exclusive;
+
+		/** Per action: the variables it reads and where, and the one it writes (or -1). */
+		private final List<Variable> variables = new ArrayList<>();
+		private final Map<Variable, Integer> variableIds = new IdentityHashMap<>();
+		private final int[][] reads;
+		private final VariableReference[][] readSites;
+		private final boolean[][] readInitialized;
+		private final int[] write;
+
+		private final List<ForbiddenOverlap> overlaps = new ArrayList<>();
+		private final List<DataRace> races = new ArrayList<>();
+		private final List<UnorderedOnResource> unordered = new ArrayList<>();
+		private final List<RedundantDependency> redundant = new ArrayList<>();
+
+		Run(Sequence sequence) {
+			graph = new DependencyGraph(sequence);
+			int n = graph.size();
+			component = new int[n];
+			actionOfComponent = new int[graph.componentCount()];
+			Arrays.fill(actionOfComponent, -1);
+			for (int i = 0; i < n; i++) {
+				component[i] = graph.componentOf(i);
+				if (!graph.isOnCycle(i)) {
+					actionOfComponent[component[i]] = i;
+				}
+			}
+			Map<ResourceComponent, Integer> lanes = new IdentityHashMap<>();
+			Map<ActionDefinition, Integer> definitions = new IdentityHashMap<>();
+			List<ActionDefinition> definitionList = new ArrayList<>();
+			lane = new int[n];
+			definition = new int[n];
+			write = new int[n];
+			reads = new int[n][];
+			readSites = new VariableReference[n][];
+			readInitialized = new boolean[n][];
+			for (int i = 0; i < n; i++) {
+				Action action = graph.action(i);
+				ActionDefinition called = action.getDefinition();
+				boolean resolved = called != null && !called.eIsProxy() && called.getResource() != null;
+				lane[i] = resolved ? lanes.computeIfAbsent(called.getResource(), r -> lanes.size()) : -1;
+				definition[i] = resolved ? definitions.computeIfAbsent(called, d -> {
+					definitionList.add(d);
+					return definitionList.size() - 1;
+				}) : -1;
+				Variable written = VariableAccesses.write(action);
+				write[i] = written == null ? -1 : idOf(written);
+				Map<Variable, VariableReference> read = VariableAccesses.reads(action);
+				reads[i] = new int[read.size()];
+				readSites[i] = new VariableReference[read.size()];
+				readInitialized[i] = new boolean[read.size()];
+				int k = 0;
+				for (Map.Entry<Variable, VariableReference> entry : read.entrySet()) {
+					reads[i][k] = idOf(entry.getKey());
+					readSites[i][k] = entry.getValue();
+					readInitialized[i][k] = entry.getKey().getInitialValue() != null;
+					k++;
+				}
+			}
+			laneCount = lanes.size();
+			exclusive = exclusive(definitionList);
+		}
+
+		private int idOf(Variable variable) {
+			return variableIds.computeIfAbsent(variable, v -> {
+				variables.add(v);
+				return variables.size() - 1;
+			});
+		}
+
+		private static int[][] exclusive(List<ActionDefinition> definitions) {
+			List<List<Integer>> exclusive = new ArrayList<>();
+			definitions.forEach(d -> exclusive.add(new ArrayList<>()));
+			for (int g = 0; g < definitions.size(); g++) {
+				for (int h = g + 1; h < definitions.size(); h++) {
+					if (Exclusions.exclusive(definitions.get(g), definitions.get(h))) {
+						exclusive.get(g).add(h);
+						exclusive.get(h).add(g);
+					}
+				}
+			}
+			return exclusive.stream().map(list -> list.stream().mapToInt(Integer::intValue).toArray()).toArray(int[][]::new);
+		}
+
+		ConcurrencyReport report() {
+			List<Cycle> cycles = cycles();
+			sweep();
+			List<UninitializedRead> uninitialized = uninitializedReads();
+			Comparator<Action> byPosition = Comparator.comparingInt(graph::indexOf);
+			overlaps.sort(Comparator.comparing(ForbiddenOverlap::second, byPosition).thenComparing(ForbiddenOverlap::first, byPosition));
+			races.sort(Comparator.comparing(DataRace::second, byPosition).thenComparing(DataRace::first, byPosition)
+					.thenComparingInt(race -> variableIds.get(race.variable())));
+			unordered.sort(Comparator.comparing(UnorderedOnResource::second, byPosition).thenComparing(UnorderedOnResource::first, byPosition));
+			redundant.sort(Comparator.comparing(RedundantDependency::action, byPosition)
+					.thenComparingInt(r -> r.action().getAfter().indexOf(r.predecessor())));
+			return new ConcurrencyReport(cycles, List.copyOf(overlaps), List.copyOf(races), uninitialized,
+					List.copyOf(unordered), List.copyOf(redundant));
+		}
+
+		/** One cycle per cyclic component: the shortest way from its first action back to itself. */
+		private List<Cycle> cycles() {
+			Map<Integer, Integer> firstOfComponent = new HashMap<>();
+			for (int i = 0; i < graph.size(); i++) {
+				if (graph.isOnCycle(i)) {
+					firstOfComponent.putIfAbsent(component[i], i);
+				}
+			}
+			return firstOfComponent.values().stream().sorted().map(start -> new Cycle(shortestCycleThrough(start))).toList();
+		}
+
+		private List<Action> shortestCycleThrough(int start) {
+			if (graph.isSelfDependent(start)) {
+				return List.of(graph.action(start));
+			}
+			Map<Integer, Integer> cameFrom = new HashMap<>();
+			ArrayDeque<Integer> queue = new ArrayDeque<>(List.of(start));
+			while (!queue.isEmpty()) {
+				int v = queue.poll();
+				for (int w : graph.successors(v)) {
+					if (component[w] != component[start] || cameFrom.containsKey(w)) {
+						continue;
+					}
+					cameFrom.put(w, v);
+					if (w == start) {
+						List<Action> path = new ArrayList<>();
+						for (int x = cameFrom.get(start); x != start; x = cameFrom.get(x)) {
+							path.add(0, graph.action(x));
+						}
+						path.add(0, graph.action(start));
+						return path;
+					}
+					queue.add(w);
+				}
+			}
+			throw new IllegalStateException("component without a cycle");
+		}
+
+		/** The block sweeps; see the class comment. Bit i of a word stands for component blockStart + i. */
+		private void sweep() {
+			int count = graph.componentCount();
+			long[] reach = new long[count];
+			long[] laneSources = new long[laneCount];
+			long[] definitionSources = new long[exclusive.length];
+			long[] excludedSources = new long[exclusive.length];
+			long[] writerSources = new long[variables.size()];
+			long[] accessorSources = new long[variables.size()];
+			for (int blockStart = 0; blockStart < count; blockStart += Long.SIZE) {
+				int blockEnd = Math.min(blockStart + Long.SIZE, count);
+				for (int c = blockStart; c < count; c++) {
+					long bits = c < blockEnd ? 1L << (c - blockStart) : 0L;
+					for (int p : graph.componentPredecessors(c)) {
+						if (p >= blockStart) {
+							bits |= reach[p];
+						}
+					}
+					reach[c] = bits;
+				}
+				Arrays.fill(laneSources, 0L);
+				Arrays.fill(definitionSources, 0L);
+				Arrays.fill(writerSources, 0L);
+				Arrays.fill(accessorSources, 0L);
+				for (int c = blockStart; c < blockEnd; c++) {
+					int a = actionOfComponent[c];
+					if (a < 0) {
+						continue;
+					}
+					long bit = 1L << (c - blockStart);
+					if (lane[a] >= 0) {
+						laneSources[lane[a]] |= bit;
+						definitionSources[definition[a]] |= bit;
+					}
+					for (int v : reads[a]) {
+						accessorSources[v] |= bit;
+					}
+					if (write[a] >= 0) {
+						writerSources[write[a]] |= bit;
+						accessorSources[write[a]] |= bit;
+					}
+				}
+				for (int d = 0; d < exclusive.length; d++) {
+					long sources = 0L;
+					for (int e : exclusive[d]) {
+						sources |= definitionSources[e];
+					}
+					excludedSources[d] = sources;
+				}
+				for (int c = blockStart; c < count; c++) {
+					int b = actionOfComponent[c];
+					if (b < 0) {
+						continue;
+					}
+					// Sources of this block declared before b's component, and those of them that reach b.
+					long earlier = c < blockEnd ? (1L << (c - blockStart)) - 1 : -1L;
+					long reaching = reach[c] & earlier;
+					long unorderedSources = earlier & ~reach[c];
+					if (lane[b] >= 0) {
+						forEachAction(laneSources[lane[b]] & unorderedSources, blockStart, a -> addUnordered(a, b));
+						forEachAction(excludedSources[definition[b]] & unorderedSources, blockStart, a -> addOverlap(a, b));
+					}
+					for (int v : reads[b]) {
+						if (v != write[b]) {
+							int variable = v;
+							forEachAction(writerSources[v] & unorderedSources, blockStart, a -> addRace(variable, a, b));
+						}
+					}
+					if (write[b] >= 0) {
+						int variable = write[b];
+						forEachAction(accessorSources[variable] & unorderedSources, blockStart, a -> addRace(variable, a, b));
+					}
+					for (int site = 0; site < reads[b].length; site++) {
+						if ((writerSources[reads[b][site]] & reaching) != 0) {
+							readInitialized[b][site] = true;
+						}
+					}
+					findRedundantDependencies(b, reach, blockStart, blockEnd);
+				}
+			}
+		}
+
+		/** {@code b after x} is redundant when x hb another predecessor y of b; x ranges over this block. */
+		private void findRedundantDependencies(int b, long[] reach, int blockStart, int blockEnd) {
+			int[] predecessors = graph.predecessors(b);
+			if (predecessors.length < 2) {
+				return;
+			}
+			long inBlock = 0L;
+			for (int x : predecessors) {
+				int cx = component[x];
+				if (cx >= blockStart && cx < blockEnd && actionOfComponent[cx] == x) {
+					inBlock |= 1L << (cx - blockStart);
+				}
+			}
+			long found = 0L;
+			for (int y : predecessors) {
+				int cy = component[y];
+				if (inBlock == 0 || cy < blockStart) {
+					continue;
+				}
+				long self = cy < blockEnd ? 1L << (cy - blockStart) : 0L;
+				long implied = inBlock & reach[cy] & ~self & ~found;
+				found |= implied;
+				forEachAction(implied, blockStart, x -> redundant.add(new RedundantDependency(graph.action(b), graph.action(x), graph.action(y))));
+			}
+		}
+
+		private void forEachAction(long bits, int blockStart, java.util.function.IntConsumer consumer) {
+			while (bits != 0) {
+				int bit = Long.numberOfTrailingZeros(bits);
+				bits &= bits - 1;
+				consumer.accept(actionOfComponent[blockStart + bit]);
+			}
+		}
+
+		private void addUnordered(int a, int b) {
+			Action[] pair = inFileOrder(a, b);
+			unordered.add(new UnorderedOnResource(graph.action(a).getLane(), pair[0], pair[1]));
+		}
+
+		private void addOverlap(int a, int b) {
+			Action[] pair = inFileOrder(a, b);
+			overlaps.add(new ForbiddenOverlap(pair[0], pair[1], Exclusions.declaration(pair[0].getDefinition(), pair[1].getDefinition())));
+		}
+
+		private void addRace(int v, int a, int b) {
+			int first = Math.min(a, b);
+			int second = Math.max(a, b);
+			races.add(new DataRace(variables.get(v), graph.action(first), write[first] == v, graph.action(second), write[second] == v));
+		}
+
+		private List<UninitializedRead> uninitializedReads() {
+			Map<Variable, List<DataRace>> racesOn = new IdentityHashMap<>();
+			races.forEach(race -> racesOn.computeIfAbsent(race.variable(), v -> new ArrayList<>()).add(race));
+			List<UninitializedRead> result = new ArrayList<>();
+			for (int r = 0; r < graph.size(); r++) {
+				if (graph.isOnCycle(r)) {
+					continue;
+				}
+				Action reader = graph.action(r);
+				for (int site = 0; site < reads[r].length; site++) {
+					if (!readInitialized[r][site]) {
+						VariableReference at = readSites[r][site];
+						List<Action> unorderedWriters = racesOn.getOrDefault(at.getVariable(), List.of()).stream()
+								.filter(race -> race.first() == reader && race.secondWrites() || race.second() == reader && race.firstWrites())
+								.map(race -> race.first() == reader ? race.second() : race.first()).toList();
+						result.add(new UninitializedRead(reader, at, unorderedWriters));
+					}
+				}
+			}
+			return List.copyOf(result);
+		}
+
+		private Action[] inFileOrder(int a, int b) {
+			return a < b ? new Action[] { graph.action(a), graph.action(b) } : new Action[] { graph.action(b), graph.action(a) };
+		}
+	}
+}

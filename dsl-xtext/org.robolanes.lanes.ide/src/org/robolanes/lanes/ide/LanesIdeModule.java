@@ -1,0 +1,7 @@
+package org.robolanes.lanes.ide;
+
+/**
+ * Use this class to register ide components.
+ */
+public class LanesIdeModule extends AbstractLanesIdeModule {
+}

@@ -1,0 +1,58 @@
+package org.robolanes.lanes.conversion;
+
+import java.math.BigDecimal;
+
+import org.eclipse.xtext.common.services.DefaultTerminalConverters;
+import org.eclipse.xtext.conversion.IValueConverter;
+import org.eclipse.xtext.conversion.ValueConverter;
+import org.eclipse.xtext.conversion.ValueConverterException;
+import org.eclipse.xtext.nodemodel.INode;
+
+/** Number literals: range-checked ints, and floats always written with a decimal point. */
+public class LanesValueConverters extends DefaultTerminalConverters {
+
+	@ValueConverter(rule = "IntValue")
+	public IValueConverter<Integer> intValue() {
+		return new IValueConverter<>() {
+			@Override
+			public Integer toValue(String string, INode node) {
+				try {
+					return Integer.valueOf(string);
+				} catch (NumberFormatException tooLarge) {
+					throw new ValueConverterException("The number " + abbreviated(string) + " does not fit in an int (from "
+							+ Integer.MIN_VALUE + " to " + Integer.MAX_VALUE + ").", node, null);
+				}
+			}
+
+			@Override
+			public String toString(Integer value) {
+				return value.toString();
+			}
+		};
+	}
+
+	@ValueConverter(rule = "FloatValue")
+	public IValueConverter<Double> floatValue() {
+		return new IValueConverter<>() {
+			@Override
+			public Double toValue(String string, INode node) {
+				double value = Double.parseDouble(string);
+				if (Double.isInfinite(value)) {
+					throw new ValueConverterException("The number " + abbreviated(string) + " is too large for a float.", node, null);
+				}
+				return value;
+			}
+
+			@Override
+			public String toString(Double value) {
+				// The grammar has no exponent form: 1.0E10 must be written 10000000000.0.
+				String plain = BigDecimal.valueOf(value).toPlainString();
+				return plain.contains(".") ? plain : plain + ".0";
+			}
+		};
+	}
+
+	private static String abbreviated(String digits) {
+		return digits.length() <= 24 ? digits : digits.substring(0, 12) + "…(" + digits.length() + " digits)";
+	}
+}

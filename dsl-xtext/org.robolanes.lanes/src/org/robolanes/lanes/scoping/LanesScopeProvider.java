@@ -1,0 +1,61 @@
+package org.robolanes.lanes.scoping;
+
+import org.eclipse.emf.ecore.EObject;
+import org.eclipse.emf.ecore.EReference;
+import org.eclipse.xtext.EcoreUtil2;
+import org.eclipse.xtext.scoping.IScope;
+import org.eclipse.xtext.scoping.Scopes;
+import org.robolanes.Action;
+import org.robolanes.ActionDefinition;
+import org.robolanes.FieldAccess;
+import org.robolanes.RobolanesPackage;
+import org.robolanes.Sequence;
+import org.robolanes.StructLiteral;
+import org.robolanes.StructType;
+import org.robolanes.analysis.Types;
+import org.robolanes.robotclass.scoping.TypeScopes;
+
+/**
+ * Names in a sequence. Everything a sequence names comes from the sequence itself or from its
+ * robot class: actions as {@code Resource.Action}, parameters of the called action, fields of the
+ * struct at hand. Only the robot class itself is looked up globally (see {@link LanesGlobalScopeProvider}).
+ */
+public class LanesScopeProvider extends AbstractLanesScopeProvider {
+
+	@Override
+	public IScope getScope(EObject context, EReference reference) {
+		Sequence sequence = EcoreUtil2.getContainerOfType(context, Sequence.class);
+		if (sequence == null || reference == RobolanesPackage.Literals.SEQUENCE__ROBOT_CLASS) {
+			return super.getScope(context, reference);
+		}
+		if (reference == RobolanesPackage.Literals.TYPED_ELEMENT__TYPE) {
+			return TypeScopes.dataTypes(sequence.getRobotClass(), TypeScopes.resourceSetOf(context));
+		}
+		if (reference == RobolanesPackage.Literals.ACTION__DEFINITION) {
+			return TypeScopes.actionDefinitions(sequence.getRobotClass());
+		}
+		if (reference == RobolanesPackage.Literals.ARGUMENT__PARAMETER) {
+			Action action = EcoreUtil2.getContainerOfType(context, Action.class);
+			ActionDefinition definition = action == null ? null : action.getDefinition();
+			return definition == null || definition.eIsProxy() ? IScope.NULLSCOPE : Scopes.scopeFor(definition.getParameters());
+		}
+		if (reference == RobolanesPackage.Literals.ACTION__RESULT || reference == RobolanesPackage.Literals.VARIABLE_REFERENCE__VARIABLE) {
+			return Scopes.scopeFor(sequence.getVariables());
+		}
+		if (reference == RobolanesPackage.Literals.ACTION__AFTER) {
+			return Scopes.scopeFor(sequence.getActions());
+		}
+		if (reference == RobolanesPackage.Literals.FIELD_ACCESS__FIELD) {
+			return context instanceof FieldAccess access ? fieldsOf(Types.declaredTypeOf(access.getReceiver())) : IScope.NULLSCOPE;
+		}
+		if (reference == RobolanesPackage.Literals.FIELD_VALUE__FIELD) {
+			StructLiteral literal = EcoreUtil2.getContainerOfType(context, StructLiteral.class);
+			return literal == null ? IScope.NULLSCOPE : fieldsOf(Types.structOf(literal));
+		}
+		return super.getScope(context, reference);
+	}
+
+	private static IScope fieldsOf(Object type) {
+		return type instanceof StructType struct ? Scopes.scopeFor(struct.getFields()) : IScope.NULLSCOPE;
+	}
+}

@@ -1,0 +1,18 @@
+package org.robolanes.robotclass;
+
+import org.eclipse.xtext.linking.impl.LinkingDiagnosticMessageProvider;
+import org.eclipse.xtext.parser.antlr.ISyntaxErrorMessageProvider;
+import org.robolanes.robotclass.diagnostics.RoboLanesLinkingDiagnosticMessageProvider;
+import org.robolanes.robotclass.diagnostics.RoboLanesSyntaxErrorMessageProvider;
+
+/** Services of the robot-class language beyond the generated defaults. */
+public class RobotClassRuntimeModule extends AbstractRobotClassRuntimeModule {
+
+	public Class<? extends LinkingDiagnosticMessageProvider> bindLinkingDiagnosticMessageProvider() {
+		return RoboLanesLinkingDiagnosticMessageProvider.class;
+	}
+
+	public Class<? extends ISyntaxErrorMessageProvider> bindISyntaxErrorMessageProvider() {
+		return RoboLanesSyntaxErrorMessageProvider.class;
+	}
+}

@@ -1,0 +1,44 @@
+package org.robolanes.robotclass.diagnostics;
+
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import org.eclipse.xtext.nodemodel.SyntaxErrorMessage;
+import org.eclipse.xtext.parser.antlr.SyntaxErrorMessageProvider;
+import org.robolanes.analysis.IssueCodes;
+
+/**
+ * Syntax errors of both RoboLanes languages, with the stable code {@code syntax-error} and in words
+ * rather than ANTLR token names ({@code expecting RULE_ID} becomes {@code expecting a name}).
+ */
+public class RoboLanesSyntaxErrorMessageProvider extends SyntaxErrorMessageProvider {
+
+	private static final Pattern TOKEN_NAME = Pattern.compile("RULE_(ID|INT|STRING)|<EOF>|EOF");
+
+	@Override
+	public SyntaxErrorMessage getSyntaxErrorMessage(IParserErrorContext context) {
+		return new SyntaxErrorMessage(inWords(context.getDefaultMessage()), IssueCodes.SYNTAX_ERROR);
+	}
+
+	@Override
+	public SyntaxErrorMessage getSyntaxErrorMessage(IValueConverterErrorContext context) {
+		SyntaxErrorMessage message = super.getSyntaxErrorMessage(context);
+		return new SyntaxErrorMessage(message.getMessage(), IssueCodes.SYNTAX_ERROR);
+	}
+
+	static String inWords(String antlrMessage) {
+		Matcher matcher = TOKEN_NAME.matcher(antlrMessage);
+		StringBuilder words = new StringBuilder();
+		while (matcher.find()) {
+			String replacement = switch (matcher.group()) {
+				case "RULE_ID" -> "a name";
+				case "RULE_INT" -> "a whole number";
+				case "RULE_STRING" -> "a quoted string";
+				default -> "the end of the file";
+			};
+			matcher.appendReplacement(words, replacement);
+		}
+		matcher.appendTail(words);
+		return words.toString();
+	}
+}

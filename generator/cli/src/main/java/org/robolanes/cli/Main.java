@@ -1,0 +1,65 @@
+package org.robolanes.cli;
+
+import java.io.PrintStream;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * {@code robolanes COMMAND ...}: the RoboLanes command line. Exit codes: 0 success, 1 the models have
+ * errors, 2 a usage or I/O problem, 3 an internal error. Problems are reported as sentences, never
+ * as stack traces (set ROBOLANES_DEBUG=1 to see those).
+ */
+public final class Main {
+
+	static final int OK = 0;
+	static final int MODEL_ERRORS = 1;
+	static final int USAGE = 2;
+	static final int INTERNAL = 3;
+
+	private static final String USAGE_TEXT = """
+			Usage: robolanes COMMAND [ARGUMENTS]
+
+			Commands:
+			  validate FILE|DIR... [--format text|json]
+			      Check robot classes (.robotclass) and sequences (.lanes); a folder means every
+			      RoboLanes file under it. Prints path:line:column: severity: message [code].
+
+			Exit codes: 0 no errors, 1 errors in the models, 2 usage or I/O problem.
+			""";
+
+	private final PrintStream out;
+	private final PrintStream err;
+
+	Main(PrintStream out, PrintStream err) {
+		this.out = out;
+		this.err = err;
+	}
+
+	public static void main(String[] args) {
+		System.exit(new Main(System.out, System.err).run(args));
+	}
+
+	int run(String... args) {
+		if (args.length == 0 || List.of("-h", "--help", "help").contains(args[0])) {
+			(args.length == 0 ? err : out).print(USAGE_TEXT);
+			return args.length == 0 ? USAGE : OK;
+		}
+		List<String> arguments = Arrays.asList(args).subList(1, args.length);
+		try {
+			return switch (args[0]) {
+				case "validate" -> new ValidateCommand(out).run(arguments);
+				default -> throw new UsageException("Unknown command '" + args[0] + "'. Run 'robolanes --help' for the commands.");
+			};
+		} catch (UsageException problem) {
+			err.println("robolanes: " + problem.getMessage());
+			return USAGE;
+		} catch (RuntimeException | LinkageError bug) {
+			err.println("robolanes: internal error: " + bug + ". Please report it, with the input that caused it"
+					+ " (run with ROBOLANES_DEBUG=1 for details).");
+			if (System.getenv("ROBOLANES_DEBUG") != null) {
+				bug.printStackTrace(err);
+			}
+			return INTERNAL;
+		}
+	}
+}

@@ -1,0 +1,35 @@
+# Sourced by the RoboLanes scripts: sets JAVA_HOME to a JDK of version 21 or newer (the whole reactor
+# builds on one JDK; current Eclipse bundles need 21). Tries $JAVA_HOME, the JDKs under /usr/lib/jvm
+# (newest first), then the java on PATH.
+robolanes_jdk_version() {
+    "$1/bin/java" -XshowSettings:properties -version 2>&1 | sed -n 's/^ *java.specification.version = //p' | head -1
+}
+
+robolanes_find_jdk() {
+    local candidate version
+    for candidate in "${JAVA_HOME:-}" $(ls -d /usr/lib/jvm/*/ 2>/dev/null | sort -rV) \
+                     "$(dirname "$(dirname "$(readlink -f "$(command -v javac 2>/dev/null || echo /nonexistent)")")")"; do
+        candidate="${candidate%/}"
+        [ -n "$candidate" ] && [ -x "$candidate/bin/java" ] && [ -x "$candidate/bin/javac" ] || continue
+        version="$(robolanes_jdk_version "$candidate")"
+        case "$version" in ''|1.*) continue ;; esac
+        if [ "${version%%.*}" -ge 21 ]; then
+            echo "$candidate"
+            return 0
+        fi
+    done
+    return 1
+}
+
+if ! JAVA_HOME="$(robolanes_find_jdk)"; then
+    echo "robolanes: no JDK 21 or newer found (looked at \$JAVA_HOME, /usr/lib/jvm/* and the java on PATH)." >&2
+    echo "robolanes: install one (e.g. 'apt-get install openjdk-21-jdk' or a Temurin JDK) or set JAVA_HOME to it." >&2
+    exit 2
+fi
+export JAVA_HOME
+export PATH="$JAVA_HOME/bin:$PATH"
+# Guice uses sun.misc.Unsafe, which JDK 24+ warns about on every start.
+if [ "$(robolanes_jdk_version "$JAVA_HOME" | cut -d. -f1)" -ge 24 ]; then
+    ROBOLANES_JAVA_OPTS="--sun-misc-unsafe-memory-access=allow ${ROBOLANES_JAVA_OPTS:-}"
+fi
+export ROBOLANES_JAVA_OPTS="${ROBOLANES_JAVA_OPTS:-}"
