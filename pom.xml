@@ -42,6 +42,9 @@
     <module>dsl-xtext/org.robolanes.lanes.ide</module>
     <module>tests/org.robolanes.lanes.tests</module>
     <module>generator/cli</module>
+    <module>bench</module>
+    <module>updatesite/org.robolanes.feature</module>
+    <module>updatesite</module>
   </modules>
 
   <build>

@@ -8,6 +8,7 @@ import java.util.HashMap;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.IntConsumer;
 
 import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
@@ -60,12 +61,18 @@ public class ConcurrencyAnalysis {
 		/** Per definition: the definitions it excludes (always of another resource). */
 		private final int[][] exclusive;
 
+		/** Per action: the lowest and highest component among its predecessors (for redundancy). */
+		private final int[] firstPredecessorComponent;
+		private final int[] lastPredecessorComponent;
+
 		/** Per action: the variables it reads and where, and the one it writes (or -1). */
 		private final List<Variable> variables = new ArrayList<>();
 		private final Map<Variable, Integer> variableIds = new IdentityHashMap<>();
 		private final int[][] reads;
 		private final VariableReference[][] readSites;
 		private final boolean[][] readInitialized;
+		/** Per action: how many of its reads no writer is known to precede yet. */
+		private final int[] uninitializedReadCount;
 		private final int[] write;
 
 		private final List<ForbiddenOverlap> overlaps = new ArrayList<>();
@@ -94,6 +101,7 @@ public class ConcurrencyAnalysis {
 			reads = new int[n][];
 			readSites = new VariableReference[n][];
 			readInitialized = new boolean[n][];
+			uninitializedReadCount = new int[n];
 			for (int i = 0; i < n; i++) {
 				Action action = graph.action(i);
 				ActionDefinition called = action.getDefinition();
@@ -114,11 +122,22 @@ public class ConcurrencyAnalysis {
 					reads[i][k] = idOf(entry.getKey());
 					readSites[i][k] = entry.getValue();
 					readInitialized[i][k] = entry.getKey().getInitialValue() != null;
+					uninitializedReadCount[i] += readInitialized[i][k] ? 0 : 1;
 					k++;
 				}
 			}
 			laneCount = lanes.size();
 			exclusive = exclusive(definitionList);
+			firstPredecessorComponent = new int[n];
+			lastPredecessorComponent = new int[n];
+			for (int i = 0; i < n; i++) {
+				firstPredecessorComponent[i] = Integer.MAX_VALUE;
+				lastPredecessorComponent[i] = -1;
+				for (int p : graph.predecessors(i)) {
+					firstPredecessorComponent[i] = Math.min(firstPredecessorComponent[i], component[p]);
+					lastPredecessorComponent[i] = Math.max(lastPredecessorComponent[i], component[p]);
+				}
+			}
 		}
 
 		private int idOf(Variable variable) {
@@ -195,92 +214,127 @@ public class ConcurrencyAnalysis {
 			throw new IllegalStateException("component without a cycle");
 		}
 
-		/** The block sweeps; see the class comment. Bit i of a word stands for component blockStart + i. */
+		// The state of the current block. Bit i of a word stands for component blockStart + i.
+		private int blockStart;
+		private int blockEnd;
+		/** Per component: which sources of the block reach it. */
+		private long[] reach;
+		/** Per lane, definition and variable: the sources of the block on it, of it, excluded by it, writing or using it. */
+		private long[] laneSources;
+		private long[] definitionSources;
+		private long[] excludedSources;
+		private long[] writerSources;
+		private long[] accessorSources;
+
+		/** The block sweeps; see the class comment. */
 		private void sweep() {
 			int count = graph.componentCount();
-			long[] reach = new long[count];
-			long[] laneSources = new long[laneCount];
-			long[] definitionSources = new long[exclusive.length];
-			long[] excludedSources = new long[exclusive.length];
-			long[] writerSources = new long[variables.size()];
-			long[] accessorSources = new long[variables.size()];
-			for (int blockStart = 0; blockStart < count; blockStart += Long.SIZE) {
-				int blockEnd = Math.min(blockStart + Long.SIZE, count);
-				for (int c = blockStart; c < count; c++) {
-					long bits = c < blockEnd ? 1L << (c - blockStart) : 0L;
-					for (int p : graph.componentPredecessors(c)) {
-						if (p >= blockStart) {
-							bits |= reach[p];
-						}
-					}
-					reach[c] = bits;
-				}
-				Arrays.fill(laneSources, 0L);
-				Arrays.fill(definitionSources, 0L);
-				Arrays.fill(writerSources, 0L);
-				Arrays.fill(accessorSources, 0L);
-				for (int c = blockStart; c < blockEnd; c++) {
-					int a = actionOfComponent[c];
-					if (a < 0) {
-						continue;
-					}
-					long bit = 1L << (c - blockStart);
-					if (lane[a] >= 0) {
-						laneSources[lane[a]] |= bit;
-						definitionSources[definition[a]] |= bit;
-					}
-					for (int v : reads[a]) {
-						accessorSources[v] |= bit;
-					}
-					if (write[a] >= 0) {
-						writerSources[write[a]] |= bit;
-						accessorSources[write[a]] |= bit;
-					}
-				}
-				for (int d = 0; d < exclusive.length; d++) {
-					long sources = 0L;
-					for (int e : exclusive[d]) {
-						sources |= definitionSources[e];
-					}
-					excludedSources[d] = sources;
-				}
+			reach = new long[count];
+			laneSources = new long[laneCount];
+			definitionSources = new long[exclusive.length];
+			excludedSources = new long[exclusive.length];
+			writerSources = new long[variables.size()];
+			accessorSources = new long[variables.size()];
+			for (blockStart = 0; blockStart < count; blockStart += Long.SIZE) {
+				blockEnd = Math.min(blockStart + Long.SIZE, count);
+				propagateReach();
+				collectSources();
 				for (int c = blockStart; c < count; c++) {
 					int b = actionOfComponent[c];
-					if (b < 0) {
-						continue;
+					if (b >= 0) {
+						checkAgainstBlock(b, c);
 					}
-					// Sources of this block declared before b's component, and those of them that reach b.
-					long earlier = c < blockEnd ? (1L << (c - blockStart)) - 1 : -1L;
-					long reaching = reach[c] & earlier;
-					long unorderedSources = earlier & ~reach[c];
-					if (lane[b] >= 0) {
-						forEachAction(laneSources[lane[b]] & unorderedSources, blockStart, a -> addUnordered(a, b));
-						forEachAction(excludedSources[definition[b]] & unorderedSources, blockStart, a -> addOverlap(a, b));
-					}
-					for (int v : reads[b]) {
-						if (v != write[b]) {
-							int variable = v;
-							forEachAction(writerSources[v] & unorderedSources, blockStart, a -> addRace(variable, a, b));
-						}
-					}
-					if (write[b] >= 0) {
-						int variable = write[b];
-						forEachAction(accessorSources[variable] & unorderedSources, blockStart, a -> addRace(variable, a, b));
-					}
-					for (int site = 0; site < reads[b].length; site++) {
-						if ((writerSources[reads[b][site]] & reaching) != 0) {
-							readInitialized[b][site] = true;
-						}
-					}
-					findRedundantDependencies(b, reach, blockStart, blockEnd);
 				}
 			}
 		}
 
+		private void propagateReach() {
+			for (int c = blockStart; c < reach.length; c++) {
+				long bits = c < blockEnd ? 1L << (c - blockStart) : 0L;
+				for (int p : graph.componentPredecessors(c)) {
+					if (p >= blockStart) {
+						bits |= reach[p];
+					}
+				}
+				reach[c] = bits;
+			}
+		}
+
+		private void collectSources() {
+			Arrays.fill(laneSources, 0L);
+			Arrays.fill(definitionSources, 0L);
+			Arrays.fill(writerSources, 0L);
+			Arrays.fill(accessorSources, 0L);
+			for (int c = blockStart; c < blockEnd; c++) {
+				int a = actionOfComponent[c];
+				if (a < 0) {
+					continue;
+				}
+				long bit = 1L << (c - blockStart);
+				if (lane[a] >= 0) {
+					laneSources[lane[a]] |= bit;
+					definitionSources[definition[a]] |= bit;
+				}
+				for (int v : reads[a]) {
+					accessorSources[v] |= bit;
+				}
+				if (write[a] >= 0) {
+					writerSources[write[a]] |= bit;
+					accessorSources[write[a]] |= bit;
+				}
+			}
+			for (int d = 0; d < exclusive.length; d++) {
+				long sources = 0L;
+				for (int e : exclusive[d]) {
+					sources |= definitionSources[e];
+				}
+				excludedSources[d] = sources;
+			}
+		}
+
+		/** Every rule for action b (of component c) against the sources of the block declared before it. */
+		private void checkAgainstBlock(int b, int c) {
+			long earlier = c < blockEnd ? (1L << (c - blockStart)) - 1 : -1L;
+			long reaching = reach[c] & earlier;
+			long unorderedSources = earlier & ~reach[c];
+			// Far from the block every source usually reaches b, and then only redundancy can apply.
+			if (unorderedSources != 0) {
+				checkUnordered(b, unorderedSources);
+			}
+			if (uninitializedReadCount[b] > 0 && reaching != 0) {
+				for (int site = 0; site < reads[b].length; site++) {
+					if (!readInitialized[b][site] && (writerSources[reads[b][site]] & reaching) != 0) {
+						readInitialized[b][site] = true;
+						uninitializedReadCount[b]--;
+					}
+				}
+			}
+			findRedundantDependencies(b);
+		}
+
+		/** Lane order, exclusions and data races between b and sources that do not reach it. */
+		private void checkUnordered(int b, long unorderedSources) {
+			if (lane[b] >= 0) {
+				forEachAction(laneSources[lane[b]] & unorderedSources, a -> addUnordered(a, b));
+				forEachAction(excludedSources[definition[b]] & unorderedSources, a -> addOverlap(a, b));
+			}
+			for (int v : reads[b]) {
+				if (v != write[b]) {
+					int variable = v;
+					forEachAction(writerSources[v] & unorderedSources, a -> addRace(variable, a, b));
+				}
+			}
+			if (write[b] >= 0) {
+				int variable = write[b];
+				forEachAction(accessorSources[variable] & unorderedSources, a -> addRace(variable, a, b));
+			}
+		}
+
 		/** {@code b after x} is redundant when x hb another predecessor y of b; x ranges over this block. */
-		private void findRedundantDependencies(int b, long[] reach, int blockStart, int blockEnd) {
+		private void findRedundantDependencies(int b) {
 			int[] predecessors = graph.predecessors(b);
-			if (predecessors.length < 2) {
+			// Most blocks hold none of b's predecessors (they lie just before b): skip those at once.
+			if (predecessors.length < 2 || lastPredecessorComponent[b] < blockStart || firstPredecessorComponent[b] >= blockEnd) {
 				return;
 			}
 			long inBlock = 0L;
@@ -299,11 +353,12 @@ public class ConcurrencyAnalysis {
 				long self = cy < blockEnd ? 1L << (cy - blockStart) : 0L;
 				long implied = inBlock & reach[cy] & ~self & ~found;
 				found |= implied;
-				forEachAction(implied, blockStart, x -> redundant.add(new RedundantDependency(graph.action(b), graph.action(x), graph.action(y))));
+				forEachAction(implied, x -> redundant.add(new RedundantDependency(graph.action(b), graph.action(x), graph.action(y))));
 			}
 		}
 
-		private void forEachAction(long bits, int blockStart, java.util.function.IntConsumer consumer) {
+		/** Calls the consumer with the action of each source bit that is set. */
+		private void forEachAction(long bits, IntConsumer consumer) {
 			while (bits != 0) {
 				int bit = Long.numberOfTrailingZeros(bits);
 				bits &= bits - 1;

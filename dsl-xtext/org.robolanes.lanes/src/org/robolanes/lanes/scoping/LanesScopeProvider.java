@@ -1,10 +1,14 @@
 package org.robolanes.lanes.scoping;
 
+import java.util.List;
+
 import org.eclipse.emf.ecore.EObject;
 import org.eclipse.emf.ecore.EReference;
 import org.eclipse.xtext.EcoreUtil2;
 import org.eclipse.xtext.scoping.IScope;
 import org.eclipse.xtext.scoping.Scopes;
+import org.eclipse.xtext.scoping.impl.MapBasedScope;
+import org.eclipse.xtext.util.IResourceScopeCache;
 import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
 import org.robolanes.FieldAccess;
@@ -15,12 +19,21 @@ import org.robolanes.StructType;
 import org.robolanes.analysis.Types;
 import org.robolanes.robotclass.scoping.TypeScopes;
 
+import com.google.inject.Inject;
+import com.google.inject.Provider;
+
 /**
  * Names in a sequence. Everything a sequence names comes from the sequence itself or from its
  * robot class: actions as {@code Resource.Action}, parameters of the called action, fields of the
  * struct at hand. Only the robot class itself is looked up globally (see {@link LanesGlobalScopeProvider}).
+ * <p>
+ * Sequence-wide scopes are built once per resource state and looked up by hash: a sequence of n
+ * actions has O(n) references, so a linear scope per reference would make linking quadratic.
  */
 public class LanesScopeProvider extends AbstractLanesScopeProvider {
+
+	@Inject
+	private IResourceScopeCache cache;
 
 	@Override
 	public IScope getScope(EObject context, EReference reference) {
@@ -32,7 +45,7 @@ public class LanesScopeProvider extends AbstractLanesScopeProvider {
 			return TypeScopes.dataTypes(sequence.getRobotClass(), TypeScopes.resourceSetOf(context));
 		}
 		if (reference == RobolanesPackage.Literals.ACTION__DEFINITION) {
-			return TypeScopes.actionDefinitions(sequence.getRobotClass());
+			return cached("actionDefinitions", context, () -> TypeScopes.actionDefinitions(sequence.getRobotClass()));
 		}
 		if (reference == RobolanesPackage.Literals.ARGUMENT__PARAMETER) {
 			Action action = EcoreUtil2.getContainerOfType(context, Action.class);
@@ -40,10 +53,10 @@ public class LanesScopeProvider extends AbstractLanesScopeProvider {
 			return definition == null || definition.eIsProxy() ? IScope.NULLSCOPE : Scopes.scopeFor(definition.getParameters());
 		}
 		if (reference == RobolanesPackage.Literals.ACTION__RESULT || reference == RobolanesPackage.Literals.VARIABLE_REFERENCE__VARIABLE) {
-			return Scopes.scopeFor(sequence.getVariables());
+			return cached("variables", context, () -> indexed(sequence.getVariables()));
 		}
 		if (reference == RobolanesPackage.Literals.ACTION__AFTER) {
-			return Scopes.scopeFor(sequence.getActions());
+			return cached("actions", context, () -> indexed(sequence.getActions()));
 		}
 		if (reference == RobolanesPackage.Literals.FIELD_ACCESS__FIELD) {
 			return context instanceof FieldAccess access ? fieldsOf(Types.declaredTypeOf(access.getReceiver())) : IScope.NULLSCOPE;
@@ -53,6 +66,14 @@ public class LanesScopeProvider extends AbstractLanesScopeProvider {
 			return literal == null ? IScope.NULLSCOPE : fieldsOf(Types.structOf(literal));
 		}
 		return super.getScope(context, reference);
+	}
+
+	private IScope cached(String key, EObject context, Provider<IScope> scope) {
+		return cache.get(List.of(LanesScopeProvider.class, key), context.eResource(), scope);
+	}
+
+	private static IScope indexed(List<? extends EObject> elements) {
+		return MapBasedScope.createScope(IScope.NULLSCOPE, Scopes.scopedElementsFor(elements));
 	}
 
 	private static IScope fieldsOf(Object type) {

@@ -10,6 +10,7 @@ import org.eclipse.xtext.resource.EObjectDescription;
 import org.eclipse.xtext.resource.IEObjectDescription;
 import org.eclipse.xtext.scoping.IScope;
 import org.eclipse.xtext.scoping.Scopes;
+import org.eclipse.xtext.scoping.impl.MapBasedScope;
 import org.eclipse.xtext.scoping.impl.SimpleScope;
 import org.robolanes.ActionDefinition;
 import org.robolanes.ResourceComponent;
@@ -31,7 +32,7 @@ public final class TypeScopes {
 
 	/** Every action definition of the robot class, named {@code Resource.Action}. */
 	public static IScope actionDefinitions(RobotClass robotClass) {
-		return new SimpleScope(actionDescriptions(robotClass));
+		return MapBasedScope.createScope(IScope.NULLSCOPE, actionDescriptions(robotClass));
 	}
 
 	/** What "not simultaneous with" may name: a resource by its name, or an action as {@code Resource.Action}. */
