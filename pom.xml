@@ -40,6 +40,7 @@
     <module>dsl-xtext/org.robolanes.robotclass.ide</module>
     <module>dsl-xtext/org.robolanes.lanes</module>
     <module>dsl-xtext/org.robolanes.lanes.ide</module>
+    <module>generator/org.robolanes.generator</module>
     <module>tests/org.robolanes.lanes.tests</module>
     <module>generator/cli</module>
     <module>bench</module>

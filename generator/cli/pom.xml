@@ -27,6 +27,7 @@
       <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtend.lib</artifactId><version>${xtext.version}</version></dependency>
       <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtend.lib.macro</artifactId><version>${xtext.version}</version></dependency>
       <dependency><groupId>com.google.guava</groupId><artifactId>guava</artifactId><version>${guava.version}</version></dependency>
+      <dependency><groupId>com.google.guava</groupId><artifactId>failureaccess</artifactId><version>1.0.3</version></dependency>
       <dependency><groupId>com.google.inject</groupId><artifactId>guice</artifactId><version>7.0.0</version></dependency>
       <dependency><groupId>org.antlr</groupId><artifactId>antlr-runtime</artifactId><version>3.2</version></dependency>
       <dependency><groupId>ch.qos.reload4j</groupId><artifactId>reload4j</artifactId><version>1.2.26</version></dependency>
@@ -40,6 +41,10 @@
 
   <dependencies>
     <!-- The RoboLanes bundles of this reactor, without what Tycho would add to them. -->
+    <dependency>
+      <groupId>org.robolanes</groupId><artifactId>org.robolanes.generator</artifactId><version>${project.version}</version>
+      <exclusions><exclusion><groupId>*</groupId><artifactId>*</artifactId></exclusion></exclusions>
+    </dependency>
     <dependency>
       <groupId>org.robolanes</groupId><artifactId>org.robolanes.lanes</artifactId><version>${project.version}</version>
       <exclusions><exclusion><groupId>*</groupId><artifactId>*</artifactId></exclusion></exclusions>
@@ -60,6 +65,11 @@
     <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtext</artifactId></dependency>
     <dependency><groupId>org.eclipse.emf</groupId><artifactId>org.eclipse.emf.ecore.xmi</artifactId></dependency>
     <dependency><groupId>ch.qos.reload4j</groupId><artifactId>reload4j</artifactId></dependency>
+    <!-- Guava needs it; Epsilon's POM excludes it from Guava, which would drop it from the jar. -->
+    <dependency><groupId>com.google.guava</groupId><artifactId>failureaccess</artifactId></dependency>
+    <!-- Epsilon runs on Xtext's ANTLR 3.2 runtime (pinned above), not the 3.5.2 its POM asks for. -->
+    <dependency><groupId>org.eclipse.epsilon</groupId><artifactId>org.eclipse.epsilon.egl.engine</artifactId><version>${epsilon.version}</version></dependency>
+    <dependency><groupId>org.eclipse.epsilon</groupId><artifactId>org.eclipse.epsilon.emc.emf</artifactId><version>${epsilon.version}</version></dependency>
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version><scope>test</scope></dependency>
     <dependency><groupId>com.google.code.gson</groupId><artifactId>gson</artifactId><scope>test</scope></dependency>

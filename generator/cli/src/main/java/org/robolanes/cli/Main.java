@@ -23,6 +23,11 @@ public final class Main {
 			  validate FILE|DIR... [--format text|json]
 			      Check robot classes (.robotclass) and sequences (.lanes); a folder means every
 			      RoboLanes file under it. Prints path:line:column: severity: message [code].
+			  generate FILE.lanes --target NAME|DIR -o DIR [--dry-run] [--target-path DIR]...
+			      Validate the sequence, then generate code for it with a target's templates.
+			      Nothing is written unless all of it could be generated.
+			  targets [--target-path DIR]...
+			      List the built-in targets and those in the target path (also $ROBOLANES_TARGET_PATH).
 
 			Exit codes: 0 no errors, 1 errors in the models, 2 usage or I/O problem.
 			""";
@@ -48,6 +53,8 @@ public final class Main {
 		try {
 			return switch (args[0]) {
 				case "validate" -> new ValidateCommand(out).run(arguments);
+				case "generate" -> new GenerateCommand(out, err).run(arguments);
+				case "targets" -> new TargetsCommand(out).run(arguments);
 				default -> throw new UsageException("Unknown command '" + args[0] + "'. Run 'robolanes --help' for the commands.");
 			};
 		} catch (UsageException problem) {

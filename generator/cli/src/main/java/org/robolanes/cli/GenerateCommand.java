@@ -1,0 +1,92 @@
+package org.robolanes.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+import org.robolanes.Sequence;
+import org.robolanes.generator.CodeGenerator;
+import org.robolanes.generator.GenerationException;
+import org.robolanes.generator.OutputPlan.PlannedFile;
+import org.robolanes.generator.Target;
+import org.robolanes.generator.Targets;
+
+/**
+ * {@code robolanes generate FILE --target NAME|DIR -o DIR [--dry-run] [--target-path DIR]...}:
+ * validates the sequence, refuses to generate when it has errors, then writes (or lists) the files.
+ */
+final class GenerateCommand {
+
+	private final PrintStream out;
+	private final PrintStream err;
+
+	GenerateCommand(PrintStream out, PrintStream err) {
+		this.out = out;
+		this.err = err;
+	}
+
+	int run(List<String> arguments) {
+		Arguments options = Arguments.parse(arguments, List.of("--target", "-o", "--output", "--target-path"), List.of("--dry-run"));
+		List<String> files = options.positional();
+		if (files.size() != 1) {
+			throw new UsageException("Name exactly one .lanes file to generate code for.");
+		}
+		String targetName = options.required("--target", "Name a target with --target (see 'robolanes targets'), or give a target folder.");
+		String output = options.value("-o").orElseGet(() -> options.required("--output", "Name the output folder with -o DIR."));
+		Path file = ModelFiles.collect(files).get(0);
+		if (!"lanes".equals(ModelFiles.extensionOf(file))) {
+			throw new UsageException(file + ": code is generated from a sequence (.lanes file), not from a robot class.");
+		}
+		ModelSet models = ModelSet.load(List.of(file));
+		List<Diagnostic> diagnostics = models.validate();
+		if (diagnostics.stream().anyMatch(Diagnostic::isError)) {
+			diagnostics.forEach(d -> out.println(d.toLine()));
+			out.println(ValidateCommand.summary(diagnostics, 1));
+			err.println("robolanes: not generating: " + file + " has errors; fix them first.");
+			return Main.MODEL_ERRORS;
+		}
+		try {
+			Target target = Targets.find(targetName, TargetPath.of(options.values("--target-path")));
+			Sequence sequence = (Sequence) models.resource(file).getContents().get(0);
+			CodeGenerator.Result result = new CodeGenerator().generate(sequence, target, Path.of(output), options.flag("--dry-run"));
+			report(result, target);
+			return Main.OK;
+		} catch (GenerationException failed) {
+			failed.problems().forEach(problem -> err.println(problem));
+			err.println("robolanes: nothing was written.");
+			return Main.MODEL_ERRORS;
+		}
+	}
+
+	private void report(CodeGenerator.Result result, Target target) {
+		for (PlannedFile file : result.files()) {
+			out.printf("%-28s %s%n", file.change().describe(result.dryRun()), result.folder().resolve(file.path()));
+		}
+		out.println((result.dryRun() ? "Dry run: would generate " : "Generated ") + result.files().size() + " files for target "
+				+ target.name() + " in " + result.folder() + "." + (target.check().isEmpty() || result.dryRun() ? ""
+						: " Check them with: cd " + result.folder() + " && " + target.check().replace("{sequence}", sequenceNameOf(result))));
+	}
+
+	private static String sequenceNameOf(CodeGenerator.Result result) {
+		return result.files().isEmpty() ? "" : result.files().stream().map(PlannedFile::path).filter(p -> p.startsWith("build-"))
+				.map(p -> p.substring("build-".length(), p.lastIndexOf('.'))).findFirst().orElse("");
+	}
+
+	/** The target path: --target-path folders, then those of ROBOLANES_TARGET_PATH (separated by ':'). */
+	static final class TargetPath {
+		static List<Path> of(List<String> options) {
+			List<Path> path = new ArrayList<>();
+			options.forEach(option -> path.add(Path.of(option)));
+			String environment = System.getenv("ROBOLANES_TARGET_PATH");
+			if (environment != null) {
+				for (String entry : environment.split(":")) {
+					if (!entry.isBlank()) {
+						path.add(Path.of(entry));
+					}
+				}
+			}
+			return path;
+		}
+	}
+}

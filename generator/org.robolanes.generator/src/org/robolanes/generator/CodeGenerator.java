@@ -1,0 +1,114 @@
+package org.robolanes.generator;
+
+import java.io.File;
+import java.net.URI;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+import org.eclipse.emf.ecore.resource.Resource;
+import org.eclipse.epsilon.common.module.ModuleElement;
+import org.eclipse.epsilon.common.parse.problem.ParseProblem;
+import org.eclipse.epsilon.egl.EgxModule;
+import org.eclipse.epsilon.emc.emf.InMemoryEmfModel;
+import org.eclipse.epsilon.eol.exceptions.EolRuntimeException;
+import org.eclipse.epsilon.eol.execute.context.Variable;
+import org.robolanes.RobolanesPackage;
+import org.robolanes.Sequence;
+import org.robolanes.generator.OutputPlan.PlannedFile;
+import org.robolanes.generator.StagingTemplateFactory.TemplateParseException;
+
+/**
+ * Generates code for a sequence with a target's EGX rules and EGL templates. The templates see the
+ * sequence and its robot class as one model (all types of the RoboLanes meta-model, e.g.
+ * {@code Sequence.all}) and the helpers of {@link TemplateHelpers} as {@code robolanes}. Nothing is
+ * written unless every rule ran without error; then all files are committed at once.
+ */
+public final class CodeGenerator {
+
+	/** What a run produced (or would produce, for a dry run). */
+	public record Result(Path folder, List<PlannedFile> files, boolean dryRun) {
+	}
+
+	public Result generate(Sequence sequence, Target target, Path outputFolder, boolean dryRun) throws GenerationException {
+		OutputPlan plan = new OutputPlan(outputFolder.toAbsolutePath().normalize());
+		run(sequence, target, plan);
+		if (!dryRun) {
+			OutputFolder.commit(plan);
+		}
+		return new Result(plan.folder(), plan.files(), dryRun);
+	}
+
+	private void run(Sequence sequence, Target target, OutputPlan plan) throws GenerationException {
+		StagingTemplateFactory templates = new StagingTemplateFactory(plan);
+		EgxModule module = new EgxModule(templates);
+		File entry = target.entryFile().toFile();
+		try {
+			templates.setTemplateRoot(target.folder().toString());
+			if (!module.parse(entry)) {
+				throw new GenerationException(parseProblems(target, entry.toURI(), module.getParseProblems()));
+			}
+		} catch (GenerationException e) {
+			throw e;
+		} catch (Exception unreadable) {
+			throw new GenerationException(display(target, entry.toURI()) + ": cannot be read (" + unreadable.getMessage() + ").");
+		}
+		module.getContext().getModelRepository().addModel(modelOf(sequence));
+		// The EGX rules and the EGL templates run in contexts with frame stacks of their own: both need the helpers.
+		TemplateHelpers helpers = new TemplateHelpers();
+		module.getContext().getFrameStack().putGlobal(Variable.createReadOnlyVariable("robolanes", helpers));
+		templates.getContext().getFrameStack().putGlobal(Variable.createReadOnlyVariable("robolanes", helpers));
+		try {
+			module.execute();
+		} catch (TemplateParseException parseError) {
+			throw new GenerationException(parseProblems(target, parseError.spec.getURI(), List.of(parseError.problem)));
+		} catch (EolRuntimeException failure) {
+			throw new GenerationException(locate(target, failure));
+		} catch (RuntimeException failure) {
+			throw new GenerationException(display(target, entry.toURI()) + ": " + failure);
+		} finally {
+			module.getContext().getModelRepository().dispose();
+		}
+	}
+
+	/**
+	 * The sequence and its robot class as one model named "Model": exactly those two resources, not
+	 * whatever else the resource set holds (other robot classes of the folder, for one).
+	 */
+	private static InMemoryEmfModel modelOf(Sequence sequence) {
+		List<Resource> resources = new ArrayList<>(List.of(sequence.eResource()));
+		if (sequence.getRobotClass() != null && sequence.getRobotClass().eResource() != sequence.eResource()) {
+			resources.add(sequence.getRobotClass().eResource());
+		}
+		// No container listener: templates only read, and the model must stay free of Epsilon adapters.
+		return new InMemoryEmfModel("Model", sequence.eResource(), List.of(RobolanesPackage.eINSTANCE), false) {
+			@Override
+			protected List<Resource> getResources() {
+				return resources;
+			}
+		};
+	}
+
+	private static List<String> parseProblems(Target target, URI file, List<ParseProblem> problems) {
+		return problems.stream().filter(p -> p.getSeverity() == ParseProblem.ERROR)
+				.map(p -> display(target, file) + ":" + p.getLine() + ":" + Math.max(1, p.getColumn() + 1) + ": " + p.getReason()).toList();
+	}
+
+	/** {@code template-path:line:column: message} for a failure inside a template. */
+	private static String locate(Target target, EolRuntimeException failure) {
+		ModuleElement ast = failure.getAst();
+		String reason = failure.getReason() == null ? String.valueOf(failure.getCause()) : failure.getReason();
+		if (ast == null || ast.getUri() == null || ast.getRegion() == null) {
+			return display(target, target.entryFile().toUri()) + ": " + reason;
+		}
+		return display(target, ast.getUri()) + ":" + ast.getRegion().getStart().getLine() + ":" + (ast.getRegion().getStart().getColumn() + 1)
+				+ ": " + reason;
+	}
+
+	/** A template file as users see it: relative to the target, prefixed by the target's name or folder. */
+	static String display(Target target, URI file) {
+		Path path = Path.of(file);
+		Path relative = target.folder().toAbsolutePath().normalize().relativize(path.toAbsolutePath().normalize());
+		return (target.builtIn() ? "targets/" + target.name() : target.folder().toString()) + "/" + relative.toString().replace('\\', '/');
+	}
+}

@@ -1,0 +1,112 @@
+package org.robolanes.generator;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.stream.Stream;
+
+import org.robolanes.generator.OutputPlan.Change;
+import org.robolanes.generator.OutputPlan.PlannedFile;
+
+/**
+ * Commits a plan to its output folder without ever leaving a half-written file: everything is
+ * first written to a staging folder inside the output folder (so that each final move is an atomic
+ * rename on one file system), and only then moved into place. A path that runs through a symbolic
+ * link inside the output folder is refused before anything is written.
+ */
+final class OutputFolder {
+
+	private OutputFolder() {
+	}
+
+	static void commit(OutputPlan plan) throws GenerationException {
+		Path folder = plan.folder();
+		List<PlannedFile> writes = plan.files().stream().filter(f -> f.change() == Change.CREATE || f.change() == Change.UPDATE).toList();
+		for (PlannedFile file : writes) {
+			refuseLinks(folder, file.path());
+		}
+		if (writes.isEmpty()) {
+			return;
+		}
+		Path staging;
+		try {
+			Files.createDirectories(folder);
+			removeLeftoverStaging(folder);
+			staging = Files.createTempDirectory(folder, OutputPlan.STAGING_PREFIX);
+		} catch (FileAlreadyExistsException notAFolder) {
+			throw new GenerationException(folder + " exists and is not a folder; choose another output folder.");
+		} catch (AccessDeniedException denied) {
+			throw new GenerationException("Cannot write to " + folder + ": permission denied.");
+		} catch (IOException e) {
+			throw new GenerationException("Cannot write to " + folder + ": " + e.getMessage());
+		}
+		try {
+			for (PlannedFile file : writes) {
+				Path staged = staging.resolve(file.path());
+				Files.createDirectories(staged.getParent());
+				Files.writeString(staged, file.content(), StandardCharsets.UTF_8);
+			}
+		} catch (IOException e) {
+			deleteTree(staging);
+			throw new GenerationException("Nothing was written: staging the output in " + folder + " failed (" + e.getMessage() + ").");
+		}
+		List<String> moved = new ArrayList<>();
+		try {
+			for (PlannedFile file : writes) {
+				Path target = folder.resolve(file.path());
+				Files.createDirectories(target.getParent());
+				Files.move(staging.resolve(file.path()), target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+				moved.add(file.path());
+			}
+		} catch (IOException e) {
+			throw new GenerationException("Moving the generated files into " + folder + " failed at " + e.getMessage() + " after "
+					+ moved.size() + " of " + writes.size() + " files; each file is either old or new, none is half-written.");
+		} finally {
+			deleteTree(staging);
+		}
+	}
+
+	/** Refuses a path whose folders (or the file itself) are symbolic links inside the output folder. */
+	private static void refuseLinks(Path folder, String path) throws GenerationException {
+		Path current = folder;
+		for (String segment : path.split("/")) {
+			current = current.resolve(segment);
+			if (Files.isSymbolicLink(current)) {
+				throw new GenerationException("Refusing to write " + path + ": " + current + " is a symbolic link, which could lead outside "
+						+ folder + ". Nothing was written.");
+			}
+			if (!Files.exists(current, LinkOption.NOFOLLOW_LINKS)) {
+				return;
+			}
+		}
+	}
+
+	/** Staging folders of runs that were killed before they finished: their files never counted. */
+	private static void removeLeftoverStaging(Path folder) throws IOException {
+		try (Stream<Path> entries = Files.list(folder)) {
+			entries.filter(entry -> entry.getFileName().toString().startsWith(OutputPlan.STAGING_PREFIX))
+					.filter(entry -> Files.isDirectory(entry, LinkOption.NOFOLLOW_LINKS)).forEach(OutputFolder::deleteTree);
+		}
+	}
+
+	private static void deleteTree(Path root) {
+		try (Stream<Path> paths = Files.walk(root)) {
+			for (Path path : paths.sorted(Comparator.reverseOrder()).toList()) {
+				Files.deleteIfExists(path);
+			}
+		} catch (NoSuchFileException gone) {
+			// already removed
+		} catch (IOException e) {
+			// A leftover empty staging folder is harmless; the next run ignores it.
+		}
+	}
+}

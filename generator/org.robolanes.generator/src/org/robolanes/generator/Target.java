@@ -1,0 +1,30 @@
+package org.robolanes.generator;
+
+import java.nio.file.Path;
+import java.util.List;
+
+/**
+ * A code-generation target: a folder holding an EGX entry point, its EGL templates and a short
+ * descriptor, {@code target.properties}:
+ * <pre>
+ * name = csharp
+ * description = C# console program for Mono and .NET ...
+ * extensions = cs, sh
+ * entry = main.egx
+ * check = bash build.sh
+ * </pre>
+ * {@code check} is the command that proves generated code is accepted by the target's toolchain,
+ * run in the output folder.
+ */
+public record Target(String name, String description, List<String> extensions, String entry, String check, Path folder,
+		boolean builtIn) {
+
+	public Path entryFile() {
+		return folder.resolve(entry);
+	}
+
+	/** Where the target comes from, as users see it: "built-in" or its folder. */
+	public String origin() {
+		return builtIn ? "built-in" : folder.toString();
+	}
+}
