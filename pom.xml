@@ -42,6 +42,7 @@
     <module>dsl-xtext/org.robolanes.lanes.ide</module>
     <module>generator/org.robolanes.generator</module>
     <module>tests/org.robolanes.lanes.tests</module>
+    <module>tests/org.robolanes.generator.tests</module>
     <module>generator/cli</module>
     <module>bench</module>
     <module>updatesite/org.robolanes.feature</module>

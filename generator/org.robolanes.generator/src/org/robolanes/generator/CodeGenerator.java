@@ -27,7 +27,7 @@ import org.robolanes.generator.StagingTemplateFactory.TemplateParseException;
 public final class CodeGenerator {
 
 	/** What a run produced (or would produce, for a dry run). */
-	public record Result(Path folder, List<PlannedFile> files, boolean dryRun) {
+	public record Result(Path folder, List<PlannedFile> files, boolean dryRun, String sequenceName) {
 	}
 
 	public Result generate(Sequence sequence, Target target, Path outputFolder, boolean dryRun) throws GenerationException {
@@ -36,7 +36,7 @@ public final class CodeGenerator {
 		if (!dryRun) {
 			OutputFolder.commit(plan);
 		}
-		return new Result(plan.folder(), plan.files(), dryRun);
+		return new Result(plan.folder(), plan.files(), dryRun, sequence.getName());
 	}
 
 	private void run(Sequence sequence, Target target, OutputPlan plan) throws GenerationException {
@@ -44,14 +44,14 @@ public final class CodeGenerator {
 		EgxModule module = new EgxModule(templates);
 		File entry = target.entryFile().toFile();
 		try {
-			templates.setTemplateRoot(target.folder().toString());
+			templates.setTemplateRoot(target.folder().toAbsolutePath().normalize().toString());
 			if (!module.parse(entry)) {
-				throw new GenerationException(parseProblems(target, entry.toURI(), module.getParseProblems()));
+				throw new GenerationException(GenerationException.Kind.TEMPLATE, parseProblems(target, entry.toURI(), module.getParseProblems()));
 			}
 		} catch (GenerationException e) {
 			throw e;
 		} catch (Exception unreadable) {
-			throw new GenerationException(display(target, entry.toURI()) + ": cannot be read (" + unreadable.getMessage() + ").");
+			throw new GenerationException(GenerationException.Kind.TEMPLATE, display(target, entry.toURI()) + ": cannot be read (" + unreadable.getMessage() + ").");
 		}
 		module.getContext().getModelRepository().addModel(modelOf(sequence));
 		// The EGX rules and the EGL templates run in contexts with frame stacks of their own: both need the helpers.
@@ -61,11 +61,11 @@ public final class CodeGenerator {
 		try {
 			module.execute();
 		} catch (TemplateParseException parseError) {
-			throw new GenerationException(parseProblems(target, parseError.spec.getURI(), List.of(parseError.problem)));
+			throw new GenerationException(GenerationException.Kind.TEMPLATE, parseProblems(target, parseError.spec.getURI(), List.of(parseError.problem)));
 		} catch (EolRuntimeException failure) {
-			throw new GenerationException(locate(target, failure));
+			throw new GenerationException(GenerationException.Kind.TEMPLATE, locate(target, failure));
 		} catch (RuntimeException failure) {
-			throw new GenerationException(display(target, entry.toURI()) + ": " + failure);
+			throw new GenerationException(GenerationException.Kind.TEMPLATE, display(target, entry.toURI()) + ": " + failure);
 		} finally {
 			module.getContext().getModelRepository().dispose();
 		}

@@ -10,15 +10,26 @@ public final class GenerationException extends Exception {
 
 	private static final long serialVersionUID = 1L;
 
+	/** What went wrong: the target (its templates, its descriptor), or the folders given to the run. */
+	public enum Kind {
+		TEMPLATE, INPUT_OUTPUT
+	}
+
+	private final Kind kind;
 	private final List<String> problems;
 
-	public GenerationException(List<String> problems) {
+	public GenerationException(Kind kind, List<String> problems) {
 		super(String.join("\n", problems));
+		this.kind = kind;
 		this.problems = List.copyOf(problems);
 	}
 
-	public GenerationException(String problem) {
-		this(List.of(problem));
+	public GenerationException(Kind kind, String problem) {
+		this(kind, List.of(problem));
+	}
+
+	public Kind kind() {
+		return kind;
 	}
 
 	public List<String> problems() {

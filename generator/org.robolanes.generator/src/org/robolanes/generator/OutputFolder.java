@@ -43,11 +43,11 @@ final class OutputFolder {
 			removeLeftoverStaging(folder);
 			staging = Files.createTempDirectory(folder, OutputPlan.STAGING_PREFIX);
 		} catch (FileAlreadyExistsException notAFolder) {
-			throw new GenerationException(folder + " exists and is not a folder; choose another output folder.");
+			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, folder + " exists and is not a folder; choose another output folder.");
 		} catch (AccessDeniedException denied) {
-			throw new GenerationException("Cannot write to " + folder + ": permission denied.");
+			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Cannot write to " + folder + ": permission denied.");
 		} catch (IOException e) {
-			throw new GenerationException("Cannot write to " + folder + ": " + e.getMessage());
+			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Cannot write to " + folder + ": " + e.getMessage());
 		}
 		try {
 			for (PlannedFile file : writes) {
@@ -57,7 +57,7 @@ final class OutputFolder {
 			}
 		} catch (IOException e) {
 			deleteTree(staging);
-			throw new GenerationException("Nothing was written: staging the output in " + folder + " failed (" + e.getMessage() + ").");
+			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Nothing was written: staging the output in " + folder + " failed (" + e.getMessage() + ").");
 		}
 		List<String> moved = new ArrayList<>();
 		try {
@@ -68,7 +68,7 @@ final class OutputFolder {
 				moved.add(file.path());
 			}
 		} catch (IOException e) {
-			throw new GenerationException("Moving the generated files into " + folder + " failed at " + e.getMessage() + " after "
+			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Moving the generated files into " + folder + " failed at " + e.getMessage() + " after "
 					+ moved.size() + " of " + writes.size() + " files; each file is either old or new, none is half-written.");
 		} finally {
 			deleteTree(staging);
@@ -81,7 +81,7 @@ final class OutputFolder {
 		for (String segment : path.split("/")) {
 			current = current.resolve(segment);
 			if (Files.isSymbolicLink(current)) {
-				throw new GenerationException("Refusing to write " + path + ": " + current + " is a symbolic link, which could lead outside "
+				throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Refusing to write " + path + ": " + current + " is a symbolic link, which could lead outside "
 						+ folder + ". Nothing was written.");
 			}
 			if (!Files.exists(current, LinkOption.NOFOLLOW_LINKS)) {

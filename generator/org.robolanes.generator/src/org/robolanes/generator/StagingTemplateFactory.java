@@ -3,6 +3,7 @@ package org.robolanes.generator;
 import java.io.File;
 import java.io.IOException;
 
+import org.eclipse.epsilon.common.module.ModuleElement;
 import org.eclipse.epsilon.common.parse.problem.ParseProblem;
 import org.eclipse.epsilon.egl.EglPersistentTemplate;
 import org.eclipse.epsilon.egl.EglTemplate;
@@ -77,7 +78,8 @@ final class StagingTemplateFactory extends EglTemplateFactory {
 				}
 				return plan.folder().resolve(relative).toFile();
 			} catch (IllegalArgumentException | IOException refused) {
-				throw new EglRuntimeException(refused.getMessage(), getModule());
+				// No position of our own: the executor attaches the EGX rule whose target this is.
+				throw new EglRuntimeException(refused.getMessage(), (ModuleElement) null);
 			}
 		}
 

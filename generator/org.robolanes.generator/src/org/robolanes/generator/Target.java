@@ -23,6 +23,11 @@ public record Target(String name, String description, List<String> extensions, S
 		return folder.resolve(entry);
 	}
 
+	/** The check command for the code of one sequence ({@code {sequence}} stands for its name), or "". */
+	public String checkFor(String sequenceName) {
+		return check.replace("{sequence}", sequenceName);
+	}
+
 	/** Where the target comes from, as users see it: "built-in" or its folder. */
 	public String origin() {
 		return builtIn ? "built-in" : folder.toString();

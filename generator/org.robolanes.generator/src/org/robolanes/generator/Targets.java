@@ -46,7 +46,7 @@ public final class Targets {
 		List<Target> found = new ArrayList<>();
 		for (Path root : targetPath) {
 			if (!Files.isDirectory(root)) {
-				throw new GenerationException(root + " (in the target path) is not a folder.");
+				throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, root + " (in the target path) is not a folder.");
 			}
 			if (Files.isRegularFile(root.resolve(DESCRIPTOR))) {
 				found.add(read(root, false));
@@ -59,7 +59,7 @@ public final class Targets {
 					}
 				}
 			} catch (IOException e) {
-				throw new GenerationException(root + " cannot be searched for targets: " + e.getMessage());
+				throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, root + " cannot be searched for targets: " + e.getMessage());
 			}
 		}
 		return found;
@@ -73,7 +73,7 @@ public final class Targets {
 		Path folder = Path.of(nameOrFolder);
 		if (Files.isDirectory(folder)) {
 			if (!Files.isRegularFile(folder.resolve(DESCRIPTOR))) {
-				throw new GenerationException(folder + " is not a target: it has no " + DESCRIPTOR + ".");
+				throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, folder + " is not a target: it has no " + DESCRIPTOR + ".");
 			}
 			return read(folder, false);
 		}
@@ -84,7 +84,7 @@ public final class Targets {
 				return target;
 			}
 		}
-		throw new GenerationException("Unknown target '" + nameOrFolder + "'. Targets: "
+		throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Unknown target '" + nameOrFolder + "'. Targets: "
 				+ String.join(", ", all.stream().map(Target::name).distinct().toList())
 				+ "; or give the folder of your own target (one with a " + DESCRIPTOR + ").");
 	}

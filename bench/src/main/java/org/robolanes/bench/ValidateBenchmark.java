@@ -70,7 +70,7 @@ public final class ValidateBenchmark {
 	}
 
 	/** VmHWM: the most memory the process ever held, as the operating system counts it. */
-	private static long peakResidentMegabytes() throws IOException {
+	static long peakResidentMegabytes() throws IOException {
 		for (String line : Files.readAllLines(Path.of("/proc/self/status"))) {
 			if (line.startsWith("VmHWM:")) {
 				return Long.parseLong(line.replaceAll("\\D", "")) / 1024;

@@ -27,7 +27,7 @@ final class GenerateCommand {
 	}
 
 	int run(List<String> arguments) {
-		Arguments options = Arguments.parse(arguments, List.of("--target", "-o", "--output", "--target-path"), List.of("--dry-run"));
+		Arguments options = Arguments.parse(arguments, List.of("--target", "-o", "--output", "--target-path"), List.of("--dry-run", "--check"));
 		List<String> files = options.positional();
 		if (files.size() != 1) {
 			throw new UsageException("Name exactly one .lanes file to generate code for.");
@@ -47,15 +47,20 @@ final class GenerateCommand {
 			return Main.MODEL_ERRORS;
 		}
 		try {
-			Target target = Targets.find(targetName, TargetPath.of(options.values("--target-path")));
+			Target target;
+			try {
+				target = Targets.find(targetName, TargetPath.of(options.values("--target-path")));
+			} catch (GenerationException unknown) {
+				throw new UsageException(unknown.getMessage());
+			}
 			Sequence sequence = (Sequence) models.resource(file).getContents().get(0);
 			CodeGenerator.Result result = new CodeGenerator().generate(sequence, target, Path.of(output), options.flag("--dry-run"));
 			report(result, target);
-			return Main.OK;
+			return options.flag("--check") && !result.dryRun() ? ToolchainCheck.run(target, result, out, err) : Main.OK;
 		} catch (GenerationException failed) {
 			failed.problems().forEach(problem -> err.println(problem));
 			err.println("robolanes: nothing was written.");
-			return Main.MODEL_ERRORS;
+			return failed.kind() == GenerationException.Kind.TEMPLATE ? Main.MODEL_ERRORS : Main.USAGE;
 		}
 	}
 
@@ -65,12 +70,7 @@ final class GenerateCommand {
 		}
 		out.println((result.dryRun() ? "Dry run: would generate " : "Generated ") + result.files().size() + " files for target "
 				+ target.name() + " in " + result.folder() + "." + (target.check().isEmpty() || result.dryRun() ? ""
-						: " Check them with: cd " + result.folder() + " && " + target.check().replace("{sequence}", sequenceNameOf(result))));
-	}
-
-	private static String sequenceNameOf(CodeGenerator.Result result) {
-		return result.files().isEmpty() ? "" : result.files().stream().map(PlannedFile::path).filter(p -> p.startsWith("build-"))
-				.map(p -> p.substring("build-".length(), p.lastIndexOf('.'))).findFirst().orElse("");
+						: " Check them with: cd " + result.folder() + " && " + target.checkFor(result.sequenceName())));
 	}
 
 	/** The target path: --target-path folders, then those of ROBOLANES_TARGET_PATH (separated by ':'). */

@@ -23,9 +23,10 @@ public final class Main {
 			  validate FILE|DIR... [--format text|json]
 			      Check robot classes (.robotclass) and sequences (.lanes); a folder means every
 			      RoboLanes file under it. Prints path:line:column: severity: message [code].
-			  generate FILE.lanes --target NAME|DIR -o DIR [--dry-run] [--target-path DIR]...
+			  generate FILE.lanes --target NAME|DIR -o DIR [--dry-run] [--check] [--target-path DIR]...
 			      Validate the sequence, then generate code for it with a target's templates.
-			      Nothing is written unless all of it could be generated.
+			      Nothing is written unless all of it could be generated. --check then runs the
+			      target's toolchain check (e.g. nbc for nxc) on the generated code.
 			  targets [--target-path DIR]...
 			      List the built-in targets and those in the target path (also $ROBOLANES_TARGET_PATH).
 
