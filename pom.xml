@@ -29,8 +29,12 @@
     <guava.version>33.5.0-jre</guava.version>
     <junit.version>5.14.0</junit.version>
     <exec.plugin.version>3.6.3</exec.plugin.version>
+    <glsp.version>2.3.0</glsp.version>
+    <jetty.version>12.0.16</jetty.version>
+    <log4j2.version>2.24.1</log4j2.version>
     <!-- Reproducible jars and p2 metadata: fixed timestamp for every archive entry. -->
     <project.build.outputTimestamp>2026-01-01T00:00:00Z</project.build.outputTimestamp>
+    <mwe2.skip>true</mwe2.skip>
   </properties>
 
   <modules>
@@ -43,11 +47,47 @@
     <module>generator/org.robolanes.generator</module>
     <module>tests/org.robolanes.lanes.tests</module>
     <module>tests/org.robolanes.generator.tests</module>
+    <module>studio</module>
     <module>generator/cli</module>
     <module>bench</module>
     <module>updatesite/org.robolanes.feature</module>
     <module>updatesite</module>
   </modules>
+
+  <dependencyManagement>
+    <!-- The one set of versions of the plain Maven modules (the command line, the studio, the benchmarks),
+         the same as the target platform's. Central POMs leave many versions open (GLSP's commons-cli
+         resolves to a bogus 2004 release); LSP4J is at 1.0.0, which Xtext needs and GLSP runs on. -->
+    <dependencies>
+      <dependency><groupId>commons-cli</groupId><artifactId>commons-cli</artifactId><version>1.9.0</version></dependency>
+      <dependency><groupId>com.google.inject</groupId><artifactId>guice</artifactId><version>7.0.0</version></dependency>
+      <dependency><groupId>com.google.guava</groupId><artifactId>guava</artifactId><version>${guava.version}</version></dependency>
+      <dependency><groupId>com.google.code.gson</groupId><artifactId>gson</artifactId><version>2.15.0</version></dependency>
+      <dependency><groupId>org.eclipse.lsp4j</groupId><artifactId>org.eclipse.lsp4j.jsonrpc</artifactId><version>1.0.0</version></dependency>
+      <dependency><groupId>org.eclipse.lsp4j</groupId><artifactId>org.eclipse.lsp4j.websocket.jakarta</artifactId><version>1.0.0</version></dependency>
+      <dependency><groupId>org.eclipse.jetty</groupId><artifactId>jetty-bom</artifactId><version>${jetty.version}</version><type>pom</type><scope>import</scope></dependency>
+      <dependency><groupId>org.eclipse.jetty.ee10</groupId><artifactId>jetty-ee10-bom</artifactId><version>${jetty.version}</version><type>pom</type><scope>import</scope></dependency>
+      <dependency><groupId>org.eclipse.emf</groupId><artifactId>org.eclipse.emf.common</artifactId><version>${emf.common.version}</version></dependency>
+      <dependency><groupId>org.eclipse.emf</groupId><artifactId>org.eclipse.emf.ecore</artifactId><version>${emf.ecore.version}</version></dependency>
+      <dependency><groupId>org.eclipse.emf</groupId><artifactId>org.eclipse.emf.ecore.xmi</artifactId><version>${emf.xmi.version}</version></dependency>
+      <dependency><groupId>org.eclipse.emf</groupId><artifactId>org.eclipse.emf.ecore.change</artifactId><version>${emf.change.version}</version></dependency>
+      <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtext</artifactId><version>${xtext.version}</version></dependency>
+      <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtext.ide</artifactId><version>${xtext.version}</version></dependency>
+      <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtext.util</artifactId><version>${xtext.version}</version></dependency>
+      <dependency><groupId>org.antlr</groupId><artifactId>antlr-runtime</artifactId><version>3.2</version></dependency>
+      <dependency><groupId>org.apache.logging.log4j</groupId><artifactId>log4j-api</artifactId><version>${log4j2.version}</version></dependency>
+      <dependency><groupId>org.apache.logging.log4j</groupId><artifactId>log4j-core</artifactId><version>${log4j2.version}</version></dependency>
+      <dependency><groupId>org.apache.logging.log4j</groupId><artifactId>log4j-slf4j2-impl</artifactId><version>${log4j2.version}</version></dependency>
+      <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtext.xbase.lib</artifactId><version>${xtext.version}</version></dependency>
+      <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtend.lib</artifactId><version>${xtext.version}</version></dependency>
+      <dependency><groupId>org.eclipse.xtext</groupId><artifactId>org.eclipse.xtend.lib.macro</artifactId><version>${xtext.version}</version></dependency>
+      <dependency><groupId>com.google.guava</groupId><artifactId>failureaccess</artifactId><version>1.0.3</version></dependency>
+      <dependency><groupId>ch.qos.reload4j</groupId><artifactId>reload4j</artifactId><version>1.2.26</version></dependency>
+      <dependency><groupId>org.eclipse.platform</groupId><artifactId>org.eclipse.equinox.common</artifactId><version>3.21.0</version></dependency>
+      <dependency><groupId>org.eclipse.platform</groupId><artifactId>org.eclipse.osgi</artifactId><version>3.24.300</version></dependency>
+      <dependency><groupId>org.eclipse.lsp4j</groupId><artifactId>org.eclipse.lsp4j</artifactId><version>1.0.0</version></dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <build>
     <pluginManagement>
@@ -76,12 +116,13 @@
             </dependency>
           </dependencies>
           <executions>
-            <!-- Modules that generate code set mwe2.workflow and declare this plugin. -->
+            <!-- Modules that generate code set mwe2.workflow and mwe2.skip=false, and declare this plugin. -->
             <execution>
               <id>run-mwe2-workflow</id>
               <phase>generate-sources</phase>
               <goals><goal>java</goal></goals>
               <configuration>
+                <skip>${mwe2.skip}</skip>
                 <mainClass>org.eclipse.emf.mwe2.launch.runtime.Mwe2Launcher</mainClass>
                 <arguments>
                   <argument>${project.basedir}/${mwe2.workflow}</argument>

@@ -12,6 +12,7 @@
 
   <properties>
     <!-- src-gen/ is not in git: EMF's generator recreates it from the genmodel on every build. -->
+    <mwe2.skip>false</mwe2.skip>
     <mwe2.workflow>model/GenerateModel.mwe2</mwe2.workflow>
   </properties>
 

@@ -29,11 +29,6 @@
         <groupId>org.codehaus.mojo</groupId>
         <artifactId>exec-maven-plugin</artifactId>
         <executions>
-          <!-- Inherited from the parent for the generating modules; nothing to generate here. -->
-          <execution>
-            <id>run-mwe2-workflow</id>
-            <phase>none</phase>
-          </execution>
           <execution>
             <id>check-bundle-set</id>
             <phase>verify</phase>

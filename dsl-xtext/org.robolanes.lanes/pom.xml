@@ -13,6 +13,7 @@
 
   <properties>
     <!-- The Xtext workflow writes src-gen/ here and in the .ide bundle; neither is in git. -->
+    <mwe2.skip>false</mwe2.skip>
     <mwe2.workflow>src/org/robolanes/lanes/GenerateLanes.mwe2</mwe2.workflow>
   </properties>
 

@@ -1,24 +1,104 @@
 package org.robolanes.lanes.formatting2;
 
+import java.util.Map;
+import java.util.regex.Pattern;
+
 import org.eclipse.xtext.formatting2.AbstractJavaFormatter;
+import org.eclipse.xtext.formatting2.FormatterPreferenceKeys;
+import org.eclipse.xtext.formatting2.FormatterRequest;
 import org.eclipse.xtext.formatting2.IFormattableDocument;
+import org.eclipse.xtext.formatting2.regionaccess.ISemanticRegion;
+import org.eclipse.xtext.preferences.MapBasedPreferenceValues;
 import org.robolanes.Action;
+import org.robolanes.Argument;
+import org.robolanes.FieldValue;
+import org.robolanes.Import;
 import org.robolanes.Sequence;
+import org.robolanes.StructLiteral;
 import org.robolanes.Variable;
 
-/** Lays out sequences as in the shipped examples: one variable or action per line. */
+/**
+ * Lays out sequences as the shipped examples are written: one import, variable or action per line,
+ * four spaces inside the braces, at most one blank line kept between members,
+ * {@code name: Res.Def(p = v) -> r after a, b}.
+ */
 public class LanesFormatter extends AbstractJavaFormatter {
 
+	private static final Pattern ALIGNMENT = Pattern.compile(" +");
+
+	@Override
+	protected void initialize(FormatterRequest request) {
+		// Xtext indents with a tab by default; RoboLanes files use four spaces.
+		if ("\t".equals(request.getPreferences().getPreference(FormatterPreferenceKeys.indentation))) {
+			request.setPreferences(new MapBasedPreferenceValues(request.getPreferences(),
+					new java.util.HashMap<>(Map.of(FormatterPreferenceKeys.indentation.getId(), "    "))));
+		}
+		super.initialize(request);
+	}
+
 	protected void format(Sequence sequence, IFormattableDocument doc) {
-		sequence.getVariables().forEach(doc::format);
-		sequence.getActions().forEach(doc::format);
+		for (Import anImport : sequence.getImports()) {
+			doc.append(anImport, line -> line.setNewLines(1, 1, 2));
+		}
+		ISemanticRegion open = regionFor(sequence).keyword("{");
+		ISemanticRegion close = regionFor(sequence).keyword("}");
+		doc.surround(regionFor(sequence).keyword("for"), space -> space.oneSpace());
+		doc.prepend(open, space -> space.oneSpace());
+		doc.interior(open, close, block -> block.indent());
+		doc.append(open, line -> line.setNewLines(1, 1, 2));
+		doc.prepend(close, line -> line.setNewLines(1, 1, 2));
+		for (Variable variable : sequence.getVariables()) {
+			doc.format(variable);
+			doc.append(variable, line -> line.setNewLines(1, 1, 2));
+		}
+		for (Action action : sequence.getActions()) {
+			doc.format(action);
+			doc.append(action, line -> line.setNewLines(1, 1, 2));
+		}
 	}
 
 	protected void format(Variable variable, IFormattableDocument doc) {
-		doc.append(variable, line -> line.newLine());
+		doc.prepend(regionFor(variable).keyword(":"), space -> space.noSpace());
+		doc.append(regionFor(variable).keyword(":"), space -> space.oneSpace());
+		doc.surround(regionFor(variable).keyword("="), space -> space.oneSpace());
+		doc.format(variable.getInitialValue());
 	}
 
 	protected void format(Action action, IFormattableDocument doc) {
-		doc.append(action, line -> line.newLine());
+		var regions = regionFor(action);
+		ISemanticRegion colon = regions.keyword(":");
+		doc.prepend(colon, space -> space.noSpace());
+		// Authors often align the calls of consecutive actions in a column: spaces they typed stay.
+		if (colon != null && !ALIGNMENT.matcher(colon.getNextHiddenRegion().getText()).matches()) {
+			doc.append(colon, space -> space.oneSpace());
+		}
+		doc.prepend(regions.keyword("("), space -> space.noSpace());
+		doc.append(regions.keyword("("), space -> space.noSpace());
+		doc.prepend(regions.keyword(")"), space -> space.noSpace());
+		for (ISemanticRegion comma : regions.keywords(",")) {
+			doc.prepend(comma, space -> space.noSpace());
+			doc.append(comma, space -> space.oneSpace());
+		}
+		doc.surround(regions.keyword("->"), space -> space.oneSpace());
+		doc.surround(regions.keyword("after"), space -> space.oneSpace());
+		for (Argument argument : action.getArguments()) {
+			doc.surround(regionFor(argument).keyword("="), space -> space.oneSpace());
+			doc.format(argument.getValue());
+		}
+	}
+
+	protected void format(StructLiteral literal, IFormattableDocument doc) {
+		var regions = regionFor(literal);
+		doc.append(regions.keyword("{"), space -> space.oneSpace());
+		doc.prepend(regions.keyword("}"), space -> space.oneSpace());
+		for (ISemanticRegion comma : regions.keywords(",")) {
+			doc.prepend(comma, space -> space.noSpace());
+			doc.append(comma, space -> space.oneSpace());
+		}
+		for (FieldValue value : literal.getFieldValues()) {
+			doc.prepend(regionFor(value).keyword(":"), space -> space.noSpace());
+			doc.append(regionFor(value).keyword(":"), space -> space.oneSpace());
+			doc.format(value.getValue());
+		}
 	}
 }

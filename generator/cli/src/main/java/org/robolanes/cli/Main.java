@@ -27,6 +27,10 @@ public final class Main {
 			      Validate the sequence, then generate code for it with a target's templates.
 			      Nothing is written unless all of it could be generated. --check then runs the
 			      target's toolchain check (e.g. nbc for nxc) on the generated code.
+			  studio [--port N] FILE.lanes|DIR
+			      Open the lane editor in your browser: a server on 127.0.0.1 prints the URL.
+			  render FILE.lanes -o OUT.svg
+			      Draw the sequence's lanes as an SVG picture, with the lane editor's layout.
 			  targets [--target-path DIR]...
 			      List the built-in targets and those in the target path (also $ROBOLANES_TARGET_PATH).
 
@@ -56,6 +60,8 @@ public final class Main {
 				case "validate" -> new ValidateCommand(out).run(arguments);
 				case "generate" -> new GenerateCommand(out, err).run(arguments);
 				case "targets" -> new TargetsCommand(out).run(arguments);
+				case "render" -> new RenderCommand(out).run(arguments);
+				case "studio" -> new StudioCommand(out).run(arguments);
 				default -> throw new UsageException("Unknown command '" + args[0] + "'. Run 'robolanes --help' for the commands.");
 			};
 		} catch (UsageException problem) {

@@ -1,0 +1,97 @@
+package org.robolanes.analysis;
+
+import java.util.stream.Collectors;
+
+import org.robolanes.Action;
+import org.robolanes.ActionDefinition;
+import org.robolanes.Argument;
+import org.robolanes.BoolLiteral;
+import org.robolanes.Expression;
+import org.robolanes.FieldAccess;
+import org.robolanes.FloatLiteral;
+import org.robolanes.IntLiteral;
+import org.robolanes.Parameter;
+import org.robolanes.StringLiteral;
+import org.robolanes.StructLiteral;
+import org.robolanes.Variable;
+import org.robolanes.VariableReference;
+
+/**
+ * How model elements read in diagrams and pictures: an action's call as
+ * {@code MoveTo(target = cup) -> arrived}, a variable as {@code cup: Vector3 = {x: 1.2, ...}}.
+ * Unresolved names show as {@code ?}: a diagram of a broken file still draws.
+ */
+public final class Labels {
+
+	private Labels() {
+	}
+
+	/** {@code MoveTo(target = cup) -> arrived}: the definition's name, the arguments, the result. */
+	public static String call(Action action) {
+		ActionDefinition definition = action.getDefinition();
+		String name = definition == null || definition.eIsProxy() ? "?" : definition.getName();
+		String arguments = action.getArguments().stream().map(Labels::argument).collect(Collectors.joining(", "));
+		Variable result = action.getResult();
+		return name + "(" + arguments + ")" + (result == null ? "" : " -> " + nameOf(result));
+	}
+
+	/** {@code Base.MoveTo}, or {@code ?} when the definition does not resolve. */
+	public static String qualifiedDefinition(Action action) {
+		ActionDefinition definition = action.getDefinition();
+		if (definition == null || definition.eIsProxy() || definition.getResource() == null) {
+			return "?";
+		}
+		return definition.getResource().getName() + "." + definition.getName();
+	}
+
+	/** {@code MoveTo(target: Vector3): bool}: what a resource offers, as its palette and empty lanes show it. */
+	public static String signature(ActionDefinition definition) {
+		String parameters = definition.getParameters().stream().map(p -> p.getName() + ": " + Types.nameOf(p.getType()))
+				.collect(Collectors.joining(", "));
+		return definition.getName() + "(" + parameters + ")"
+				+ (definition.getReturnType() == null ? "" : ": " + Types.nameOf(definition.getReturnType()));
+	}
+
+	/** {@code cup: Vector3 = {x: 1.2, y: 0.4, z: 0.8}} */
+	public static String variable(Variable variable) {
+		return variable.getName() + ": " + Types.nameOf(variable.getType())
+				+ (variable.getInitialValue() == null ? "" : " = " + expression(variable.getInitialValue()));
+	}
+
+	private static String argument(Argument argument) {
+		Parameter parameter = argument.getParameter();
+		return (parameter == null || parameter.eIsProxy() ? "?" : parameter.getName()) + " = " + expression(argument.getValue());
+	}
+
+	/** A value as the sequence language writes it. */
+	public static String expression(Expression expression) {
+		if (expression instanceof VariableReference reference) {
+			return nameOf(reference.getVariable());
+		}
+		if (expression instanceof FieldAccess access) {
+			return expression(access.getReceiver()) + "." + (access.getField() == null || access.getField().eIsProxy() ? "?" : access.getField().getName());
+		}
+		if (expression instanceof IntLiteral literal) {
+			return Integer.toString(literal.getValue());
+		}
+		if (expression instanceof FloatLiteral literal) {
+			return Double.toString(literal.getValue());
+		}
+		if (expression instanceof BoolLiteral literal) {
+			return Boolean.toString(literal.isValue());
+		}
+		if (expression instanceof StringLiteral literal) {
+			return '"' + literal.getValue() + '"';
+		}
+		if (expression instanceof StructLiteral literal) {
+			return literal.getFieldValues().stream()
+					.map(v -> (v.getField() == null || v.getField().eIsProxy() ? "?" : v.getField().getName()) + ": " + expression(v.getValue()))
+					.collect(Collectors.joining(", ", "{", "}"));
+		}
+		return "?";
+	}
+
+	private static String nameOf(Variable variable) {
+		return variable == null || variable.eIsProxy() ? "?" : variable.getName();
+	}
+}

@@ -1,0 +1,57 @@
+// The lane editor's speed on a large sequence (bench/studio runs it): first paint, and the
+// round-trip of an edit, from the operation leaving the browser to the diagram showing its result.
+import { actions, launchBrowser, lanes, openDiagram, startStudio } from './studio-harness.mjs';
+
+const [folder, file, size] = process.argv.slice(2);
+const studio = await startStudio(folder);
+const browser = await launchBrowser();
+try {
+    const firstPaints = [];
+    let page;
+    for (let run = 0; run < 3; run++) {
+        await page?.close();
+        page = await browser.newPage({ viewport: { width: 1600, height: 900 } });
+        await openDiagram(page, studio.url, file);
+        // Sprotty draws only what is inside the viewport: the first screen is there when its actions are.
+        await page.waitForFunction(selector => document.querySelectorAll(selector).length > 0, actions, { timeout: 60000 });
+        firstPaints.push(await page.evaluate(() => performance.now()));
+    }
+    // Delete an action, then undo: each is one round trip that re-lays out and redraws the whole diagram.
+    const onScreen = (await page.locator(actions).first().getAttribute('id')).replace('sprotty_', '');
+    const roundTrips = await page.evaluate(async ([deleted, rounds]) => {
+        const studio = window.studio;
+        const present = () => document.querySelector(`#sprotty [id="sprotty_${deleted}"]`) !== null;
+        const until = condition => new Promise((resolve, reject) => {
+            const given = performance.now();
+            const check = () => {
+                if (condition()) {
+                    resolve(performance.now());
+                } else if (performance.now() - given > 30000) {
+                    reject(new Error(`no answer to the edit of ${deleted} in 30 s`));
+                } else {
+                    requestAnimationFrame(check);
+                }
+            };
+            check();
+        });
+        const times = [];
+        for (let i = 0; i < rounds; i++) {
+            let start = performance.now();
+            studio.dispatcher.dispatch({ kind: 'deleteElement', isOperation: true, elementIds: [deleted] });
+            times.push((await until(() => !present())) - start);
+            start = performance.now();
+            studio.dispatcher.dispatch({ kind: 'glspUndo' });
+            times.push((await until(present)) - start);
+        }
+        return times;
+    }, [onScreen, 10]);
+    const drawn = `${await page.locator(lanes).count()} lanes and ${await page.locator(actions).count()} of ${size} actions on the first screen`;
+    const sorted = values => [...values].sort((a, b) => a - b);
+    const median = values => sorted(values)[Math.floor(values.length / 2)];
+    console.log(`studio ${size} actions: first paint ${firstPaints.map(t => (t / 1000).toFixed(2)).join(' / ')} s (3 page loads; goal < 2 s), ${drawn}`);
+    console.log(`studio ${size} actions: edit round-trip median ${median(roundTrips).toFixed(0)} ms, max ${Math.max(...roundTrips).toFixed(0)} ms `
+        + `over ${roundTrips.length} edits (delete and undo; goal < 100 ms)`);
+} finally {
+    await browser.close();
+    studio.stop();
+}

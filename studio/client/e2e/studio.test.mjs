@@ -1,0 +1,363 @@
+// The lane editor end to end: `robolanes studio` serving a copy of the examples, driven in Debian's
+// Chromium. Run with `node --test e2e/` (run-tests does, after the build made the CLI jar).
+// Screenshots of every shipped example land in studio/target/e2e-screenshots/.
+import assert from 'node:assert/strict';
+import { request } from 'node:http';
+import { mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import {
+    actions,
+    byId,
+    copyOfExamples,
+    dependencies,
+    launchBrowser,
+    lanes,
+    openDiagram,
+    repository,
+    startStudio,
+    validate,
+    visible
+} from './studio-harness.mjs';
+
+const screenshots = join(repository, 'studio/target/e2e-screenshots');
+let workspace, studio, browser, page;
+
+before(async () => {
+    mkdirSync(screenshots, { recursive: true });
+    workspace = copyOfExamples();
+    studio = await startStudio(workspace);
+    browser = await launchBrowser();
+});
+
+after(async () => {
+    await browser?.close();
+    studio?.stop();
+});
+
+async function freshPage() {
+    await page?.close();
+    page = await browser.newPage({ viewport: { width: 1800, height: 900 } });
+    page.on('pageerror', error => console.log(`page error: ${error.message}`));
+    return page;
+}
+
+const text = file => readFileSync(join(workspace, file), 'utf8');
+const names = async () => (await page.locator(actions).evaluateAll(nodes => nodes.map(n => n.id.replace('sprotty_action_', '')))).sort();
+const lineDiff = (before, after) => {
+    const a = before.split('\n');
+    const b = after.split('\n');
+    return { removed: a.filter(line => !b.includes(line)), added: b.filter(line => !a.includes(line)) };
+};
+
+/** Waits until the server answered the last edit with a new model (the action nodes match). */
+async function expectActions(expected) {
+    await page.waitForFunction(
+        ([selector, want]) => {
+            const now = [...document.querySelectorAll(selector)].map(n => n.id.replace('sprotty_action_', '')).sort();
+            return JSON.stringify(now) === JSON.stringify(want);
+        },
+        [actions, [...expected].sort()],
+        { timeout: 10000 }
+    ).catch(async () => assert.deepEqual(await names(), [...expected].sort()));
+}
+
+/** A point inside a lane's band, clear of its action boxes: at its 'start' (left of every action) or its 'end'. */
+async function pointInLane(resource, where) {
+    const band = await page.locator(`${byId(`lane_${resource}`)} rect.lane-band`).boundingBox();
+    return { x: where === 'start' ? band.x + 140 : band.x + band.width - 20, y: band.y + band.height - 6 };
+}
+
+async function clickPalette(label) {
+    await page.locator(visible('.tool-palette .tool-button'), { hasText: label }).first().click();
+}
+
+async function clickAt(point) {
+    await page.mouse.move(point.x - 5, point.y - 5);
+    await page.mouse.move(point.x, point.y, { steps: 3 });
+    await page.mouse.down();
+    await page.mouse.up();
+}
+
+async function centre(id) {
+    const box = await page.locator(`${byId(id)} > .sprotty-node`).boundingBox();
+    return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+async function connect(from, to) {
+    await clickPalette('after (dependency)');
+    await clickAt(await centre(`action_${from}`));
+    await clickAt(await centre(`action_${to}`));
+    await page.locator(byId(`dep_${from}_${to}`)).waitFor();
+    await page.keyboard.press('Escape');
+}
+
+async function save(file, previous) {
+    await page.keyboard.press('Control+s');
+    for (let i = 0; i < 100 && text(file) === previous; i++) {
+        await page.waitForTimeout(100);
+    }
+    return text(file);
+}
+
+/**
+ * How many markers of each severity the diagram shows for what `robolanes validate` printed: one per
+ * diagnostic, except that an overlap or a race marks both actions and a cycle marks each of its edges.
+ */
+function expectedMarkers(output) {
+    const markers = { error: 0, warning: 0, info: 0 };
+    for (const [, severity, message, code] of output.matchAll(/^\S+:\d+:\d+: (error|warning|info): (.*) \[([\w-]+)\]$/gm)) {
+        const cycle = /^Dependency cycle: (.*?)\. /.exec(message);
+        markers[severity] += code === 'forbidden-overlap' || code === 'data-race' ? 2 : cycle ? cycle[1].split(' -> ').length - 1 : 1;
+    }
+    return markers;
+}
+
+describe('robolanes studio', () => {
+    test('a folder opens as a list of its sequences, each a link to its diagram', async () => {
+        await freshPage();
+        await page.goto(studio.url);
+        const links = page.locator('#files a');
+        await links.first().waitFor();
+        const listed = await links.allTextContents();
+        for (const file of ['service-robot/grasp.lanes', 'vacuum/empty-bin.lanes', 'lego-nxt/braitenberg.lanes', 'figure1/figure1.lanes']) {
+            assert.ok(listed.includes(file), `${file} is listed among ${listed.join(', ')}`);
+        }
+        await page.locator('#files a', { hasText: 'service-robot/grasp.lanes' }).click();
+        await page.locator(lanes).first().waitFor();
+        assert.equal(await page.locator(lanes).count(), 3);
+    });
+
+    test('the grasp example shows every lane, its actions with their calls, and the dependencies as arrows', async () => {
+        await freshPage();
+        await openDiagram(page, studio.url, 'service-robot/grasp.lanes');
+        const laneNames = await page.locator(`${lanes} text.lane-name`).allTextContents();
+        assert.deepEqual(laneNames, ['Base', 'Head', 'LeftArm']);
+        // The unused Head lane says what it could do.
+        assert.match(await page.locator(`${byId('lane_Head')} .sprotty-label`).textContent(), /offers Capture\(\): string/);
+        assert.deepEqual(await names(), ['approach', 'grasp', 'open', 'reach']);
+        assert.equal(await page.locator(`${byId('action_approach')} .sprotty-label`).nth(1).textContent(), 'MoveTo(target = cup) -> arrived');
+        assert.equal(await page.locator(`${byId('action_reach')} .sprotty-label`).nth(1).textContent(),
+            'MoveManipulator(targetPose = cup, orientation = down) -> status');
+        // Each action sits inside its own lane.
+        for (const [action, lane] of [['approach', 'Base'], ['open', 'LeftArm'], ['reach', 'LeftArm'], ['grasp', 'LeftArm']]) {
+            assert.equal(await page.locator(byId(`action_${action}`)).getAttribute('data-svg-metadata-parent-id'), `sprotty_lane_${lane}`);
+        }
+        const arrows = await page.locator(dependencies).evaluateAll(edges =>
+            edges.map(e => `${e.dataset.svgMetadataEdgeSourceId} -> ${e.dataset.svgMetadataEdgeTargetId}`).sort());
+        assert.deepEqual(arrows, ['sprotty_action_approach -> sprotty_action_reach', 'sprotty_action_open -> sprotty_action_reach',
+            'sprotty_action_reach -> sprotty_action_grasp']);
+        assert.equal(await page.locator(`${dependencies} path.arrow`).count(), 3, 'every dependency has an arrow head');
+        // Time flows left to right: a later action starts right of its predecessors' ends.
+        const box = async name => page.locator(`${byId(`action_${name}`)} > .sprotty-node`).boundingBox();
+        const [approach, open, reach, grasp] = await Promise.all(['approach', 'open', 'reach', 'grasp'].map(box));
+        assert.ok(reach.x > approach.x + approach.width && reach.x > open.x + open.width, 'reach is right of approach and open');
+        assert.ok(grasp.x > reach.x + reach.width, 'grasp is right of reach');
+        // Variables are shown with their types.
+        const variables = await page.locator(`${byId('variables')} .sprotty-label`).allTextContents();
+        assert.ok(variables.some(v => v.startsWith('cup: Vector3')), variables.join(' | '));
+        assert.ok(variables.includes('arrived: bool'), variables.join(' | '));
+    });
+
+    test('every shipped example opens with one node per action and exactly the diagnostics of robolanes validate; screenshots kept', async () => {
+        const examples = readdirSync(workspace, { recursive: true }).filter(name => name.endsWith('.lanes')).sort();
+        assert.ok(examples.length >= 20, `examples found: ${examples}`);
+        for (const file of examples) {
+            await freshPage();
+            await openDiagram(page, studio.url, file);
+            const declared = (text(file).match(/^\s*\w+\s*:\s*\w+\.\w+\(/gm) ?? []).length;
+            if (!file.includes('syntax-error')) {
+                assert.equal(await page.locator(actions).count(), declared, `${file}: action nodes`);
+            }
+            const expected = expectedMarkers(validate(join(workspace, file)).output);
+            await page.waitForFunction(
+                want => ['error', 'warning', 'info'].every(kind => document.querySelectorAll(`#sprotty .sprotty-issue.sprotty-${kind}`).length === want[kind]),
+                expected, { timeout: 10000 }
+            ).catch(async () => {
+                const shown = {};
+                for (const kind of ['error', 'warning', 'info']) {
+                    shown[kind] = await page.locator(visible(`.sprotty-issue.sprotty-${kind}`)).count();
+                }
+                assert.deepEqual(shown, expected, `${file}: markers by severity`);
+            });
+            await page.screenshot({ path: join(screenshots, `${file.replace(/[/.]/g, '-')}.png`) });
+        }
+    });
+
+    test('create an action in its lane (other lanes refuse it), connect it, delete another, undo, save', async () => {
+        const file = 'service-robot/grasp.lanes';
+        const original = text(file);
+        await freshPage();
+        await openDiagram(page, studio.url, file);
+
+        // MoveTo belongs to Base: the LeftArm lane refuses it.
+        await clickPalette('MoveTo(target: Vector3): bool');
+        await clickAt(await pointInLane('LeftArm', 'end'));
+        await page.waitForTimeout(500);
+        await page.keyboard.press('Escape');
+        assert.deepEqual(await names(), ['approach', 'grasp', 'open', 'reach']);
+
+        // OpenGripper goes into LeftArm, after the lane's last action left of the drop (grasp).
+        await clickPalette('OpenGripper()');
+        await clickAt(await pointInLane('LeftArm', 'end'));
+        await expectActions(['approach', 'grasp', 'open', 'reach', 'openGripper1']);
+        await page.keyboard.press('Escape');
+        assert.equal(await page.locator(byId('action_openGripper1')).getAttribute('data-svg-metadata-parent-id'), 'sprotty_lane_LeftArm');
+        await page.locator(byId('dep_grasp_openGripper1')).waitFor();
+
+        // Connect approach -> openGripper1.
+        await connect('approach', 'openGripper1');
+
+        // Delete open (its arrow to reach goes with it), undo, and delete it again with redo.
+        await page.locator(byId('action_open')).click();
+        await page.keyboard.press('Delete');
+        await expectActions(['approach', 'grasp', 'reach', 'openGripper1']);
+        assert.equal(await page.locator(byId('dep_open_reach')).count(), 0);
+        await page.keyboard.press('Control+z');
+        await expectActions(['approach', 'grasp', 'open', 'reach', 'openGripper1']);
+        await page.locator(byId('dep_open_reach')).waitFor();
+        await page.keyboard.press('Control+Shift+z');
+        await expectActions(['approach', 'grasp', 'reach', 'openGripper1']);
+
+        assert.equal(text(file), original, 'nothing is written before saving');
+        const saved = await save(file, original);
+        const { removed, added } = lineDiff(original, saved);
+        assert.deepEqual(removed, ['    open:     LeftArm.OpenGripper()',
+            '    reach:    LeftArm.MoveManipulator(targetPose = cup, orientation = down) -> status after approach, open']);
+        assert.deepEqual(added, ['    reach:    LeftArm.MoveManipulator(targetPose = cup, orientation = down) -> status after approach',
+            '    openGripper1: LeftArm.OpenGripper() after grasp, approach']);
+        assert.ok(saved.startsWith('// The paper\'s service-robot use case'), 'the comment is kept');
+        const check = validate(join(workspace, file));
+        assert.equal(check.status, 0, check.output);
+    });
+
+    test('rename by direct edit, and edit the call in the form', async () => {
+        await freshPage();
+        await openDiagram(page, studio.url, 'service-robot/grasp.lanes');
+        const original = text('service-robot/grasp.lanes');
+        await page.locator(`${byId('action_approach_name')}`).dblclick();
+        const editor = page.locator('.label-edit input, .label-edit textarea, input.label-edit, textarea.label-edit').first();
+        await editor.waitFor();
+        await editor.fill('driveToCup');
+        await editor.press('Enter');
+        await expectActions(['driveToCup', 'grasp', 'reach', 'openGripper1']);
+        await page.locator(byId('dep_driveToCup_reach')).waitFor();
+
+        await page.locator(byId('action_driveToCup')).click();
+        const result = page.locator('#action-form-result');
+        await result.waitFor();
+        assert.deepEqual(await page.locator('#action-form select[data-parameter="target"] option').allTextContents(),
+            ['cup', 'down'], 'only Vector3 variables are offered for a Vector3 parameter');
+        await page.locator('#action-form select[data-parameter="target"]').selectOption('down');
+        await result.selectOption('');
+        await page.locator('#action-form-apply').click();
+        await page.waitForFunction(
+            selector => document.querySelector(selector)?.textContent === 'MoveTo(target = down)',
+            byId('action_driveToCup_call'),
+            { timeout: 10000 });
+        const saved = await save('service-robot/grasp.lanes', original);
+        assert.match(saved, /^ {4}driveToCup: Base\.MoveTo\(target = down\)$/m);
+        assert.match(saved, /after driveToCup/);
+        assert.doesNotMatch(saved, /approach/);
+        assert.equal(validate(join(workspace, 'service-robot/grasp.lanes')).status, 0);
+    });
+
+    test('a forbidden overlap marks both actions and says which after fixes it; adding it clears both; a cycle marks its edges', async () => {
+        await freshPage();
+        await openDiagram(page, studio.url, 'vacuum/empty-bin.lanes');
+        // Moving on after the halt may overlap the discharge, which must never run with MoveFwd.
+        await clickPalette('MoveFwd(speed: float)');
+        await clickAt(await pointInLane('DriveBase', 'end'));
+        await expectActions(['discharge', 'halt', 'toDock', 'moveFwd1']);
+        await page.keyboard.press('Escape');
+        await page.locator(byId('dep_halt_moveFwd1')).waitFor();
+        for (const action of ['moveFwd1', 'discharge']) {
+            await page.locator(`${byId(`action_${action}`)} .sprotty-issue`).first().waitFor({ timeout: 10000 });
+            assert.match(await page.locator(byId(`action_${action}`)).getAttribute('class'), /\berror\b/);
+        }
+        for (const action of ['toDock', 'halt']) {
+            assert.equal(await page.locator(`${byId(`action_${action}`)} .sprotty-issue`).count(), 0, `${action} is not marked`);
+        }
+        await page.locator(`${byId('action_discharge')} .sprotty-issue`).first().hover();
+        const popup = page.locator('.sprotty-popup');
+        await popup.waitFor({ timeout: 10000 });
+        assert.match(await popup.textContent(), /'moveFwd1' \(DriveBase\.MoveFwd\) and 'discharge' \(CleaningDevice\.Discharge\) may run at the same time/);
+        assert.match(await popup.textContent(), /Add 'after discharge' to 'moveFwd1'|Add 'after moveFwd1' to 'discharge'/);
+        await page.screenshot({ path: join(screenshots, 'forbidden-overlap-marked.png') });
+
+        await page.mouse.move(5, 600);
+        await connect('discharge', 'moveFwd1');
+        for (const action of ['moveFwd1', 'discharge']) {
+            await page.waitForFunction(selector => !/\berror\b/.test(document.querySelector(selector)?.getAttribute('class') ?? 'error'),
+                byId(`action_${action}`), { timeout: 10000 });
+        }
+        assert.equal(await page.locator(`${byId('action_discharge')} .sprotty-issue`).count(), 0, 'discharge is not marked any more');
+        // What remains is a hint: moveFwd1 no longer needs its own 'after halt'.
+        await page.locator(`${byId('action_moveFwd1')} .sprotty-issue`).first().hover();
+        await page.locator('.sprotty-popup', { hasText: "'after halt' is redundant" }).waitFor({ timeout: 10000 });
+        await page.mouse.move(5, 600);
+
+        await connect('moveFwd1', 'toDock');
+        // The cycle the message names (toDock -> halt -> moveFwd1 -> toDock) has its edges marked.
+        for (const edge of ['dep_toDock_halt', 'dep_halt_moveFwd1', 'dep_moveFwd1_toDock']) {
+            await page.waitForFunction(selector => /\berror\b/.test(document.querySelector(selector)?.getAttribute('class') ?? ''),
+                byId(edge), { timeout: 10000 });
+        }
+        assert.doesNotMatch(await page.locator(byId('dep_halt_discharge')).getAttribute('class'), /\berror\b/, 'an edge the message does not name stays');
+        await page.screenshot({ path: join(screenshots, 'cycle-marked.png') });
+    });
+
+    test('a file that changes on disk reloads the diagram; with unsaved edits, both versions are kept', async () => {
+        const file = 'lego-nxt/braitenberg.lanes';
+        const path = join(workspace, file);
+        await freshPage();
+        await openDiagram(page, studio.url, file);
+        const original = text(file);
+
+        // No unsaved edits: another editor renames an action, and the diagram follows.
+        writeFileSync(path, original.replace(/\breadLeft\b/g, 'senseLeft'));
+        await page.locator(byId('action_senseLeft')).waitFor({ timeout: 10000 });
+        await page.locator('#messages .message', { hasText: 'changed on disk and was reloaded' }).waitFor();
+
+        // Unsaved edits: the studio keeps them and says so; saving keeps the other version beside the file.
+        await page.locator(byId('action_driveRight')).click();
+        await page.keyboard.press('Delete');
+        await expectActions(['senseLeft', 'readRight', 'driveLeft']);
+        const theirs = text(file).replace('sequence Braitenberg', '// edited elsewhere\nsequence Braitenberg');
+        writeFileSync(path, theirs);
+        await page.locator('#messages .message', { hasText: 'Your unsaved edits are kept here' }).waitFor({ timeout: 10000 });
+        assert.deepEqual(await names(), ['driveLeft', 'readRight', 'senseLeft'], 'the edits are still there');
+        const saved = await save(file, theirs);
+        assert.doesNotMatch(saved, /driveRight/);
+        const kept = readdirSync(join(workspace, 'lego-nxt')).filter(name => name.startsWith('braitenberg.lanes.on-disk-'));
+        assert.equal(kept.length, 1, `the other version is kept: ${kept}`);
+        assert.equal(readFileSync(join(workspace, 'lego-nxt', kept[0]), 'utf8'), theirs);
+        await page.locator('#messages .message', { hasText: `that version is kept as ${kept[0]}` }).waitFor();
+    });
+
+    test('the server opens nothing outside its folder and talks only to its own page with its token', async () => {
+        await freshPage();
+        await page.goto(`${studio.url}&file=${encodeURIComponent('../outside.lanes')}`);
+        await page.waitForTimeout(1500);
+        assert.equal(await page.locator(actions).count(), 0);
+
+        const url = new URL(studio.url);
+        const status = (path, headers = {}) => new Promise((resolveStatus, reject) => {
+            const call = request({ host: url.hostname, port: url.port, path, headers }, response => {
+                response.resume();
+                resolveStatus(response.statusCode);
+            });
+            call.on('upgrade', response => resolveStatus(response.statusCode));
+            call.on('error', reject);
+            call.end();
+        });
+        const token = url.searchParams.get('token');
+        const upgrade = { Connection: 'Upgrade', Upgrade: 'websocket', 'Sec-WebSocket-Version': '13', 'Sec-WebSocket-Key': 'dGhlIHNhbXBsZSBub25jZQ==' };
+        assert.equal(await status(`/lanes?token=${token}`, { ...upgrade, Origin: url.origin }), 101, 'its own page may connect');
+        assert.equal(await status(`/lanes?token=${token}`, { ...upgrade, Origin: 'http://evil.example' }), 403, 'another origin may not');
+        assert.equal(await status('/lanes?token=wrong', { ...upgrade, Origin: url.origin }), 403, 'a wrong token may not');
+        assert.equal(await status('/api/files'), 403, 'the file list needs the token');
+        assert.equal(await status(`/api/files?token=${token}`), 200);
+        assert.ok([400, 404].includes(await status('/../../etc/passwd')), 'no path leaves the client folder');
+    });
+});

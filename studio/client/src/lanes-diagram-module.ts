@@ -1,0 +1,58 @@
+import {
+    ConsoleLogger,
+    DefaultTypes,
+    DeleteElementContextMenuItemProvider,
+    FeatureModule,
+    GEdge,
+    GGraph,
+    GGraphView,
+    GLabel,
+    GLabelView,
+    GNode,
+    LogLevel,
+    MessageAction,
+    RoundedCornerNodeView,
+    TYPES,
+    TypeHintProvider,
+    bindAsService,
+    bindOrRebind,
+    configureActionHandler,
+    configureDefaultModelElements,
+    configureModelElement,
+    editLabelFeature,
+    moveFeature,
+    overrideModelElement,
+    selectFeature
+} from '@eclipse-glsp/client';
+import { ActionForm, MessageBanner } from './action-form';
+import { LaneTypeHintProvider } from './lane-type-hints';
+import { LanesModelTypes } from './lanes-model-types';
+import { DependencyEdgeView, LaneView, VariablesView } from './lanes-views';
+
+/** How the lane diagram's elements are drawn, and the studio's own client services. */
+export const lanesDiagramModule = new FeatureModule(
+    (bind, unbind, isBound, rebind) => {
+        const context = { bind, unbind, isBound, rebind };
+        bindOrRebind(context, TYPES.ILogger).to(ConsoleLogger).inSingletonScope();
+        bindOrRebind(context, TYPES.LogLevel).toConstantValue(LogLevel.warn);
+        bindAsService(context, TYPES.IContextMenuItemProvider, DeleteElementContextMenuItemProvider);
+        rebind(TypeHintProvider).to(LaneTypeHintProvider).inSingletonScope();
+        bindAsService(context, TYPES.ISelectionListener, ActionForm);
+        bind(MessageBanner).toSelf().inSingletonScope();
+        configureActionHandler(context, MessageAction.KIND, MessageBanner);
+
+        configureDefaultModelElements(context);
+        overrideModelElement(context, DefaultTypes.GRAPH, GGraph, GGraphView);
+        // The server lays everything out: nothing is moved by hand.
+        configureModelElement(context, LanesModelTypes.VARIABLES, GNode, VariablesView, { disable: [selectFeature, moveFeature] });
+        configureModelElement(context, LanesModelTypes.VARIABLES_TITLE, GLabel, GLabelView, { disable: [selectFeature] });
+        configureModelElement(context, LanesModelTypes.VARIABLE, GLabel, GLabelView, { disable: [selectFeature] });
+        configureModelElement(context, LanesModelTypes.LANE, GNode, LaneView, { disable: [selectFeature, moveFeature] });
+        configureModelElement(context, LanesModelTypes.LANE_OFFERS, GLabel, GLabelView, { disable: [selectFeature] });
+        configureModelElement(context, LanesModelTypes.ACTION, GNode, RoundedCornerNodeView, { disable: [moveFeature] });
+        configureModelElement(context, LanesModelTypes.ACTION_NAME, GLabel, GLabelView, { enable: [editLabelFeature] });
+        configureModelElement(context, LanesModelTypes.ACTION_CALL, GLabel, GLabelView);
+        configureModelElement(context, LanesModelTypes.DEPENDENCY, GEdge, DependencyEdgeView);
+    },
+    { featureId: Symbol('lanesDiagram') }
+);

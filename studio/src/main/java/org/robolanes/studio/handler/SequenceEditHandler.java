@@ -1,0 +1,34 @@
+package org.robolanes.studio.handler;
+
+import java.util.Optional;
+import java.util.function.Consumer;
+
+import org.eclipse.emf.common.command.Command;
+import org.eclipse.glsp.server.operations.BasicOperationHandler;
+import org.eclipse.glsp.server.operations.Operation;
+import org.robolanes.Sequence;
+import org.robolanes.studio.model.LanesDocument;
+import org.robolanes.studio.model.LanesModelState;
+import org.robolanes.studio.model.SequenceEditor;
+import org.robolanes.studio.model.TextCommand;
+
+import com.google.inject.Inject;
+
+/** An operation handler that edits the sequence: its change becomes a new version of the file's text. */
+abstract class SequenceEditHandler<O extends Operation> extends BasicOperationHandler<O> {
+
+	@Inject
+	protected LanesModelState state;
+
+	protected Optional<Command> edit(String label, Consumer<Sequence> change) {
+		LanesDocument document = state.document();
+		String before = document.text();
+		String after = SequenceEditor.edit(document, change);
+		if (after.equals(before)) {
+			document.setText(before);
+			return doNothing();
+		}
+		// The command's execute() parses the new text, replacing the model the change touched.
+		return Optional.of(new TextCommand(label, document, before, after));
+	}
+}

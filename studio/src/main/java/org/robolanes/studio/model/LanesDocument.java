@@ -1,0 +1,104 @@
+package org.robolanes.studio.model;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
+import java.util.List;
+
+import org.eclipse.emf.common.util.URI;
+import org.eclipse.emf.ecore.util.EcoreUtil;
+import org.eclipse.xtext.resource.XtextResource;
+import org.eclipse.xtext.resource.XtextResourceSet;
+import org.eclipse.xtext.util.CancelIndicator;
+import org.eclipse.xtext.validation.CheckMode;
+import org.eclipse.xtext.validation.IResourceValidator;
+import org.eclipse.xtext.validation.Issue;
+import org.robolanes.Sequence;
+
+/**
+ * The .lanes file a diagram edits. Its text is the truth: every edit replaces the text (a whole new
+ * version, made by {@link SequenceEditor} so that untouched parts keep their comments and layout)
+ * and the model is parsed again from it; undo swaps the text back. What the file held when it was
+ * last read or written is remembered, to notice when someone else changes it.
+ */
+public final class LanesDocument {
+
+	private final Path file;
+	private final XtextResource resource;
+	private String text;
+	private String savedText;
+	private FileTime savedStamp;
+
+	private LanesDocument(Path file, XtextResource resource, String text, FileTime stamp) {
+		this.file = file;
+		this.resource = resource;
+		this.text = text;
+		this.savedText = text;
+		this.savedStamp = stamp;
+	}
+
+	/** Reads the file into a new resource of the given resource set (which sees the robot classes beside it). */
+	public static LanesDocument open(Path file, XtextResourceSet resourceSet) throws IOException {
+		String text = Files.readString(file, StandardCharsets.UTF_8);
+		XtextResource resource = (XtextResource) resourceSet.createResource(URI.createFileURI(file.toAbsolutePath().normalize().toString()));
+		resource.reparse(text);
+		EcoreUtil.resolveAll(resource);
+		return new LanesDocument(file, resource, text, Files.getLastModifiedTime(file));
+	}
+
+	public Path file() {
+		return file;
+	}
+
+	public String text() {
+		return text;
+	}
+
+	public XtextResource resource() {
+		return resource;
+	}
+
+	/** The sequence, or null when the text does not even parse into one. */
+	public Sequence sequence() {
+		return resource.getContents().isEmpty() ? null : (Sequence) resource.getContents().get(0);
+	}
+
+	/** Replaces the text and parses it again. */
+	public void setText(String newText) {
+		try {
+			text = newText;
+			resource.reparse(newText);
+			EcoreUtil.resolveAll(resource);
+		} catch (IOException cannotHappen) {
+			throw new IllegalStateException("Re-parsing text in memory failed", cannotHappen);
+		}
+	}
+
+	/** The diagnostics of the current text, exactly those of {@code robolanes validate}. */
+	public List<Issue> validate(IResourceValidator validator) {
+		return validator.validate(resource, CheckMode.ALL, CancelIndicator.NullImpl);
+	}
+
+	/** Whether the text differs from what the file held when last read or written. */
+	public boolean isDirty() {
+		return !text.equals(savedText);
+	}
+
+	/** Whether the file changed on disk since it was last read or written here. */
+	public boolean changedOnDisk() throws IOException {
+		return Files.exists(file) && !Files.getLastModifiedTime(file).equals(savedStamp)
+				&& !Files.readString(file, StandardCharsets.UTF_8).equals(savedText);
+	}
+
+	public String diskText() throws IOException {
+		return Files.readString(file, StandardCharsets.UTF_8);
+	}
+
+	/** Records that the file now holds {@code written} (after a save or a reload). */
+	void markSaved(String written) throws IOException {
+		savedText = written;
+		savedStamp = Files.getLastModifiedTime(file);
+	}
+}

@@ -1,0 +1,69 @@
+package org.robolanes.studio.model;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
+
+import org.eclipse.glsp.server.actions.ActionDispatcher;
+import org.eclipse.glsp.server.actions.MessageAction;
+import org.eclipse.glsp.server.actions.SaveModelAction;
+import org.eclipse.glsp.server.features.core.model.RequestModelAction;
+import org.eclipse.glsp.server.features.core.model.SourceModelStorage;
+import org.eclipse.glsp.server.types.GLSPServerException;
+import org.eclipse.glsp.server.types.Severity;
+import org.eclipse.glsp.server.utils.ClientOptionsUtil;
+import org.eclipse.xtext.resource.XtextResourceSet;
+import org.robolanes.studio.files.AtomicFile;
+import org.robolanes.studio.launch.StudioWorkspace;
+
+import com.google.inject.Inject;
+
+/**
+ * Opens the sequence file the client names (only one of the studio's workspace) and saves it: the
+ * text is written atomically, and if someone else changed the file meanwhile, their version is first
+ * kept beside it ({@code x.lanes.on-disk-<time>}), so neither version is lost.
+ */
+public class LanesSourceModelStorage implements SourceModelStorage {
+
+	private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss");
+
+	@Inject
+	private LanesModelState state;
+
+	@Inject
+	private StudioWorkspace workspace;
+
+	@Inject
+	private ActionDispatcher dispatcher;
+
+	@Override
+	public void loadSourceModel(RequestModelAction action) {
+		String name = ClientOptionsUtil.getSourceUri(action.getOptions()).orElse("");
+		Path file = workspace.resolve(name).orElseThrow(
+				() -> new GLSPServerException("Refused: '" + name + "' is not a sequence file (.lanes) in " + workspace.root() + "."));
+		try {
+			state.setDocument(LanesDocument.open(file, LanesLanguage.injector().getInstance(XtextResourceSet.class)));
+		} catch (IOException unreadable) {
+			throw new GLSPServerException("Cannot read " + name + ": " + unreadable.getMessage(), unreadable);
+		}
+	}
+
+	@Override
+	public void saveSourceModel(SaveModelAction action) {
+		LanesDocument document = state.document();
+		try {
+			if (document.changedOnDisk()) {
+				Path kept = document.file().resolveSibling(document.file().getFileName() + ".on-disk-" + LocalDateTime.now().format(STAMP));
+				AtomicFile.write(kept, document.diskText());
+				dispatcher.dispatch(new MessageAction(Severity.WARNING, document.file().getFileName()
+						+ " had changed on disk: that version is kept as " + kept.getFileName() + ", and yours was saved."));
+			}
+			AtomicFile.write(document.file(), document.text());
+			document.markSaved(document.text());
+		} catch (IOException failed) {
+			throw new GLSPServerException("Could not save " + document.file() + ": " + failed.getMessage() + ". Nothing was changed on disk.",
+					failed);
+		}
+	}
+}

@@ -1,0 +1,41 @@
+package org.robolanes.studio.model;
+
+import org.eclipse.emf.common.command.AbstractCommand;
+
+/**
+ * One edit of the diagram on GLSP's command stack: the document's text before and after. Undo and
+ * redo swap the text and parse it again, which is exactly right whatever the edit was.
+ */
+public final class TextCommand extends AbstractCommand {
+
+	private final LanesDocument document;
+	private final String before;
+	private final String after;
+
+	public TextCommand(String label, LanesDocument document, String before, String after) {
+		super(label);
+		this.document = document;
+		this.before = before;
+		this.after = after;
+	}
+
+	@Override
+	protected boolean prepare() {
+		return true;
+	}
+
+	@Override
+	public void execute() {
+		document.setText(after);
+	}
+
+	@Override
+	public void undo() {
+		document.setText(before);
+	}
+
+	@Override
+	public void redo() {
+		document.setText(after);
+	}
+}

@@ -1,0 +1,149 @@
+package org.robolanes.studio.model;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.function.Consumer;
+
+import org.eclipse.xtext.resource.XtextResourceSet;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.robolanes.Action;
+import org.robolanes.RobolanesFactory;
+import org.robolanes.Sequence;
+import org.robolanes.VariableReference;
+
+/** Diagram edits become small text changes: the rest of the file stays exactly as it was written. */
+class SequenceEditorTest {
+
+	private static final String ROBOT_CLASS = """
+			robot class Arm
+			struct Pose {
+			    x: float
+			    y: float
+			}
+			resource Base {
+			    action MoveTo(target: Pose): bool
+			}
+			resource Gripper {
+			    action Open()
+			    action Close(force: float)
+			}
+			""";
+
+	private static final String SEQUENCE = """
+			// Pick something up.
+			sequence Pick for Arm {
+			    var home: Pose = { x: 0.0, y: 0.0 }
+			    var there: Pose = { x: 1.0, y: 2.0 }
+			    var arrived: bool
+
+			    go:    Base.MoveTo(target = there) -> arrived // drive first
+			    open:  Gripper.Open()
+			    close: Gripper.Close(force = 2.5) after go, open // then grip
+			    /* and home again */
+			    back:  Base.MoveTo(target = home) after close
+			}
+			""";
+
+	@TempDir
+	Path folder;
+
+	private LanesDocument document;
+
+	@BeforeEach
+	void open() throws IOException {
+		Files.writeString(folder.resolve("arm.robotclass"), ROBOT_CLASS);
+		Path file = folder.resolve("pick.lanes");
+		Files.writeString(file, SEQUENCE);
+		XtextResourceSet resourceSet = LanesLanguage.injector().getInstance(XtextResourceSet.class);
+		resourceSet.getResource(org.eclipse.emf.common.util.URI.createFileURI(folder.resolve("arm.robotclass").toString()), true);
+		document = LanesDocument.open(file, resourceSet);
+	}
+
+	private String edit(Consumer<Sequence> change) {
+		return SequenceEditor.edit(document, change);
+	}
+
+	private Action action(Sequence sequence, String name) {
+		return sequence.getActions().stream().filter(a -> a.getName().equals(name)).findFirst().orElseThrow();
+	}
+
+	@Test
+	void clearingTheResultRemovesOnlyTheBinding() {
+		String text = edit(sequence -> action(sequence, "go").setResult(null));
+		assertEquals(SEQUENCE.replace(" -> arrived", ""), text);
+	}
+
+	@Test
+	void bindingAResultWhereThereWasNone() {
+		String text = edit(sequence -> {
+			Action back = action(sequence, "back");
+			back.setResult(sequence.getVariables().get(2));
+		});
+		assertEquals(SEQUENCE.replace("Base.MoveTo(target = home)", "Base.MoveTo(target = home) -> arrived"), text);
+	}
+
+	@Test
+	void theFirstDependencyOfAnAction() {
+		String text = edit(sequence -> action(sequence, "open").getAfter().add(action(sequence, "go")));
+		assertEquals(SEQUENCE.replace("open:  Gripper.Open()", "open:  Gripper.Open() after go"), text);
+	}
+
+	@Test
+	void removingTheOnlyDependencyRemovesTheAfter() {
+		String text = edit(sequence -> action(sequence, "back").getAfter().clear());
+		assertEquals(SEQUENCE.replace("Base.MoveTo(target = home) after close", "Base.MoveTo(target = home)"), text);
+	}
+
+	@Test
+	void removingTheLastDependencyKeepsTheCommentAfterIt() {
+		String text = edit(sequence -> action(sequence, "close").getAfter().remove(1));
+		assertEquals(SEQUENCE.replace("after go, open // then grip", "after go // then grip"), text);
+	}
+
+	@Test
+	void choosingAnotherVariableChangesOnlyThatArgument() {
+		String text = edit(sequence -> {
+			VariableReference home = RobolanesFactory.eINSTANCE.createVariableReference();
+			home.setVariable(sequence.getVariables().get(0));
+			action(sequence, "go").getArguments().get(0).setValue(home);
+		});
+		assertEquals(SEQUENCE.replace("target = there", "target = home"), text);
+	}
+
+	@Test
+	void deletingAnActionRemovesItsLineAndTheDependenciesOnIt() {
+		String text = edit(sequence -> {
+			Action open = action(sequence, "open");
+			action(sequence, "close").getAfter().remove(open);
+			sequence.getActions().remove(open);
+		});
+		assertEquals(SEQUENCE.replace("    open:  Gripper.Open()\n", "").replace("after go, open", "after go"), text);
+	}
+
+	@Test
+	void renamingAnActionRenamesTheDependenciesOnIt() {
+		String text = edit(sequence -> action(sequence, "go").setName("drive"));
+		assertEquals(SEQUENCE.replace("go:    Base", "drive:    Base").replace("after go,", "after drive,"), text);
+	}
+
+	@Test
+	void aNewActionIsAddedAtTheEndInTheFileStyle() {
+		String text = edit(sequence -> {
+			Action close = RobolanesFactory.eINSTANCE.createAction();
+			close.setName("close2");
+			close.setDefinition(action(sequence, "close").getDefinition());
+			close.getAfter().add(action(sequence, "close"));
+			var argument = RobolanesFactory.eINSTANCE.createArgument();
+			argument.setParameter(close.getDefinition().getParameters().get(0));
+			argument.setValue(RobolanesFactory.eINSTANCE.createFloatLiteral());
+			close.getArguments().add(argument);
+			sequence.getActions().add(close);
+		});
+		assertEquals(SEQUENCE.replace("after close\n", "after close\n    close2: Gripper.Close(force = 0.0) after close\n"), text);
+	}
+}
