@@ -307,6 +307,42 @@ describe('robolanes studio', () => {
         await page.screenshot({ path: join(screenshots, 'cycle-marked.png') });
     });
 
+    test('the timing overlay shows each duration, marks the critical path and follows edits', async () => {
+        await freshPage();
+        await openDiagram(page, studio.url, 'service-robot/inspect-table.lanes');
+        const label = async (id, kind) => page.locator(`${byId(id)} text.${kind}`);
+        assert.equal(await (await label('action_park', 'action-duration')).textContent(), '1.5 .. 4 s');
+        assert.equal(await (await label('action_look', 'action-duration')).textContent(), '200 ms');
+        // The duration sits on the name's line, right of the name, inside the box.
+        const name = await (await label('action_park', 'action-name')).boundingBox();
+        const duration = await (await label('action_park', 'action-duration')).boundingBox();
+        const box = await page.locator(`${byId('action_park')} > .sprotty-node`).boundingBox();
+        assert.ok(duration.x > name.x + name.width && duration.x + duration.width <= box.x + box.width, 'the duration is clear of the name, in the box');
+        // park 2.75 s, drive 4 s, look 0.2 s (the middles of their ranges), all on one chain.
+        assert.equal(await page.locator(`${byId('variables')} text.timing`).textContent(), 'takes 6.95 s per iteration (3.7 s to 10.2 s)');
+        const critical = async () => (await page.locator(`${actions}.critical, ${dependencies}.critical`)
+            .evaluateAll(nodes => nodes.map(n => n.id.replace('sprotty_', '')))).sort();
+        assert.deepEqual(await critical(), ['action_drive', 'action_look', 'action_park', 'dep_drive_look', 'dep_park_drive']);
+
+        // Without park, the base drives at once: the path and the figures follow the edit.
+        await page.locator(byId('action_park')).click();
+        await page.keyboard.press('Delete');
+        await expectActions(['drive', 'look']);
+        await page.waitForFunction(selector => document.querySelector(selector)?.textContent === 'takes 4.2 s per iteration (2.2 s to 6.2 s)',
+            `${byId('variables')} text.timing`, { timeout: 10000 });
+        assert.deepEqual(await critical(), ['action_drive', 'action_look', 'dep_drive_look']);
+        await page.keyboard.press('Control+z');
+        await expectActions(['drive', 'look', 'park']);
+
+        // Actions without a duration show the default, and the title line says how many there are.
+        await openDiagram(page, studio.url, 'figure1/figure1.lanes');
+        assert.equal(await (await label('action_C', 'action-duration')).textContent(), '1 s?');
+        assert.match(await (await label('action_C', 'action-duration')).getAttribute('class'), /\bdefaulted\b/);
+        assert.equal(await page.locator(`${byId('variables')} text.timing`).textContent(), 'takes 3 s, 5 actions at the default 1 s');
+        const path = await critical();
+        assert.ok(path.includes('action_E') && !path.includes('action_C'), `C has a second of slack, E none: ${path}`);
+    });
+
     test('a file that changes on disk reloads the diagram; with unsaved edits, both versions are kept', async () => {
         const file = 'lego-nxt/braitenberg.lanes';
         const path = join(workspace, file);

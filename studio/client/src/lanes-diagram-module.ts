@@ -52,6 +52,8 @@ export const lanesDiagramModule = new FeatureModule(
         configureModelElement(context, LanesModelTypes.ACTION, GNode, RoundedCornerNodeView, { disable: [moveFeature] });
         configureModelElement(context, LanesModelTypes.ACTION_NAME, GLabel, GLabelView, { enable: [editLabelFeature] });
         configureModelElement(context, LanesModelTypes.ACTION_CALL, GLabel, GLabelView);
+        configureModelElement(context, LanesModelTypes.ACTION_DURATION, GLabel, GLabelView, { disable: [selectFeature] });
+        configureModelElement(context, LanesModelTypes.TIMING, GLabel, GLabelView, { disable: [selectFeature] });
         configureModelElement(context, LanesModelTypes.DEPENDENCY, GEdge, DependencyEdgeView);
     },
     { featureId: Symbol('lanesDiagram') }

@@ -8,6 +8,8 @@ export const LanesModelTypes = {
     ACTION: 'node:action',
     ACTION_NAME: 'label:action-name',
     ACTION_CALL: 'label:action-call',
+    ACTION_DURATION: 'label:action-duration',
+    TIMING: 'label:timing',
     DEPENDENCY: 'edge:dependency'
 } as const;
 

@@ -38,6 +38,8 @@ public final class IssueCodes {
 	public static final String DATA_RACE = "data-race";
 	/** Two actions on one resource with no order between them. */
 	public static final String UNORDERED_ON_RESOURCE = "unordered-on-resource";
+	/** A duration range whose end comes before its start. */
+	public static final String INVALID_DURATION = "invalid-duration";
 	/** An {@code after} already implied by the other predecessors. */
 	public static final String REDUNDANT_DEPENDENCY = "redundant-dependency";
 }

@@ -1,11 +1,13 @@
 package org.robolanes.analysis;
 
+import java.math.BigDecimal;
 import java.util.stream.Collectors;
 
 import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
 import org.robolanes.Argument;
 import org.robolanes.BoolLiteral;
+import org.robolanes.Duration;
 import org.robolanes.Expression;
 import org.robolanes.FieldAccess;
 import org.robolanes.FloatLiteral;
@@ -50,6 +52,17 @@ public final class Labels {
 				.collect(Collectors.joining(", "));
 		return definition.getName() + "(" + parameters + ")"
 				+ (definition.getReturnType() == null ? "" : ": " + Types.nameOf(definition.getReturnType()));
+	}
+
+	/** {@code 2 s}, {@code 0.5 .. 3 s}: a duration as both languages write it. */
+	public static String duration(Duration duration) {
+		return decimal(duration.getMinimum()) + (duration.isSetMaximum() ? " .. " + decimal(duration.getMaximum()) : "") + " "
+				+ duration.getUnit().getLiteral();
+	}
+
+	/** {@code 2}, {@code 0.5}: a number without trailing zeros or an exponent. */
+	public static String decimal(double value) {
+		return BigDecimal.valueOf(value).stripTrailingZeros().toPlainString();
 	}
 
 	/** {@code cup: Vector3 = {x: 1.2, y: 0.4, z: 0.8}} */

@@ -1,7 +1,9 @@
 package org.robolanes.robotclass;
 
+import org.eclipse.xtext.conversion.IValueConverterService;
 import org.eclipse.xtext.linking.impl.LinkingDiagnosticMessageProvider;
 import org.eclipse.xtext.parser.antlr.ISyntaxErrorMessageProvider;
+import org.robolanes.robotclass.conversion.DurationValueConverters;
 import org.robolanes.robotclass.diagnostics.RoboLanesLinkingDiagnosticMessageProvider;
 import org.robolanes.robotclass.diagnostics.RoboLanesSyntaxErrorMessageProvider;
 
@@ -14,5 +16,10 @@ public class RobotClassRuntimeModule extends AbstractRobotClassRuntimeModule {
 
 	public Class<? extends ISyntaxErrorMessageProvider> bindISyntaxErrorMessageProvider() {
 		return RoboLanesSyntaxErrorMessageProvider.class;
+	}
+
+	@Override
+	public Class<? extends IValueConverterService> bindIValueConverterService() {
+		return DurationValueConverters.class;
 	}
 }

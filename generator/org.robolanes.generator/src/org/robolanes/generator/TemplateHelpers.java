@@ -1,5 +1,6 @@
 package org.robolanes.generator;
 
+import java.math.BigDecimal;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.IdentityHashMap;
@@ -26,6 +27,8 @@ import org.robolanes.Variable;
 import org.robolanes.analysis.Exclusions;
 import org.robolanes.analysis.Types;
 import org.robolanes.analysis.VariableAccesses;
+import org.robolanes.analysis.timing.ActionDurations;
+import org.robolanes.analysis.timing.TimeRange;
 
 /**
  * What templates need beyond the model itself, available to every template of every target as the
@@ -87,6 +90,16 @@ public final class TemplateHelpers {
 			return 1;
 		}
 		return sequence.getRepeat().isForever() ? -1 : sequence.getRepeat().getCount();
+	}
+
+	/**
+	 * How long an action takes, in seconds, as {@code robolanes simulate} assumes it (its own duration,
+	 * else its definition's, else the default): {@code [minimum, maximum]} as plain decimal literals,
+	 * so that simulated adapters sleep what the simulator computes with.
+	 */
+	public List<String> durationSeconds(Action action) {
+		TimeRange range = ActionDurations.of(action);
+		return List.of(BigDecimal.valueOf(range.minimum()).toPlainString(), BigDecimal.valueOf(range.maximum()).toPlainString());
 	}
 
 	/** The arguments of a call in the order of the definition's parameters (a template writes calls positionally). */

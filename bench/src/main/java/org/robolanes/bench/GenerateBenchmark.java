@@ -5,13 +5,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.stream.Stream;
 
-import org.eclipse.emf.common.util.URI;
-import org.eclipse.emf.ecore.util.EcoreUtil;
-import org.eclipse.xtext.resource.XtextResourceSet;
 import org.robolanes.Sequence;
 import org.robolanes.generator.CodeGenerator;
 import org.robolanes.generator.Targets;
-import org.robolanes.lanes.LanesStandaloneSetup;
 
 /**
  * {@code bench/generate SIZE TARGET}: generates code for the layered sequence of SIZE actions that
@@ -23,14 +19,8 @@ public final class GenerateBenchmark {
 	public static void main(String[] args) throws Exception {
 		int size = Integer.parseInt(args[0]);
 		String target = args[1];
-		Path folder = Files.createTempDirectory("robolanes-bench");
-		Files.writeString(folder.resolve("bench.robotclass"), LayeredSequences.robotClass());
-		Path file = Files.writeString(folder.resolve("bench" + size + ".lanes"), LayeredSequences.sequence(size, size));
-		XtextResourceSet resources = new LanesStandaloneSetup().createInjectorAndDoEMFRegistration().getInstance(XtextResourceSet.class);
-		Sequence sequence = (Sequence) resources.getResource(URI.createFileURI(file.toString()), true).getContents().get(0);
-		EcoreUtil.resolveAll(sequence.eResource());
-
-		Path out = folder.resolve("out");
+		Sequence sequence = LayeredSequences.load(size);
+		Path out = Path.of(sequence.eResource().getURI().toFileString()).resolveSibling("out");
 		long start = System.nanoTime();
 		CodeGenerator.Result result = new CodeGenerator().generate(sequence, Targets.find(target, java.util.List.of()), out, false);
 		long generated = System.nanoTime();

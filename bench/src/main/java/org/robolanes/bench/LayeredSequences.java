@@ -1,8 +1,17 @@
 package org.robolanes.bench;
 
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
+
+import org.eclipse.emf.common.util.URI;
+import org.eclipse.emf.ecore.util.EcoreUtil;
+import org.eclipse.xtext.resource.XtextResourceSet;
+import org.robolanes.Sequence;
+import org.robolanes.lanes.LanesStandaloneSetup;
 
 /**
  * Writes random sequences shaped like real programs: actions in layers, each after about three
@@ -18,13 +27,16 @@ final class LayeredSequences {
 	private LayeredSequences() {
 	}
 
+	/** Durations of the definitions A0, A1, ...: a range, a fixed time, and none (the default) for the rest. */
+	private static final String[] DURATIONS = { " duration 0.5 .. 2 s", " duration 150 ms", "" };
+
 	/** The robot class every benchmark sequence uses. */
 	static String robotClass() {
 		StringBuilder text = new StringBuilder("robot class BenchBot\n\nstruct Point {\n    x: float\n    y: float\n}\n\n");
 		for (int r = 0; r < RESOURCES; r++) {
 			text.append("resource R").append(r).append(" {\n");
 			for (int a = 0; a < ACTIONS_PER_RESOURCE; a++) {
-				text.append("    action A").append(a).append("(value: int): int");
+				text.append("    action A").append(a).append("(value: int): int").append(DURATIONS[Math.min(a, DURATIONS.length - 1)]);
 				// Definition A3 of resources 0..2*EXCLUSION_PAIRS-1 pairs up with the next resource's A3.
 				if (a == ACTIONS_PER_RESOURCE - 1 && r % 2 == 0 && r < 2 * EXCLUSION_PAIRS) {
 					text.append("\n        not simultaneous with R").append(r + 1).append(".A").append(a);
@@ -34,6 +46,17 @@ final class LayeredSequences {
 			text.append("}\n");
 		}
 		return text.toString();
+	}
+
+	/** The sequence of {@code size} actions (seeded with its size), written with its robot class into a new temporary folder, parsed and linked. */
+	static Sequence load(int size) throws IOException {
+		Path folder = Files.createTempDirectory("robolanes-bench");
+		Files.writeString(folder.resolve("bench.robotclass"), robotClass());
+		Path file = Files.writeString(folder.resolve("bench" + size + ".lanes"), sequence(size, size));
+		XtextResourceSet resources = new LanesStandaloneSetup().createInjectorAndDoEMFRegistration().getInstance(XtextResourceSet.class);
+		Sequence sequence = (Sequence) resources.getResource(URI.createFileURI(file.toString()), true).getContents().get(0);
+		EcoreUtil.resolveAll(sequence.eResource());
+		return sequence;
 	}
 
 	/** A sequence of {@code size} actions, reproducible from the seed. */

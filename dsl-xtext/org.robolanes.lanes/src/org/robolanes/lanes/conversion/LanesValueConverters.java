@@ -2,14 +2,14 @@ package org.robolanes.lanes.conversion;
 
 import java.math.BigDecimal;
 
-import org.eclipse.xtext.common.services.DefaultTerminalConverters;
 import org.eclipse.xtext.conversion.IValueConverter;
 import org.eclipse.xtext.conversion.ValueConverter;
 import org.eclipse.xtext.conversion.ValueConverterException;
 import org.eclipse.xtext.nodemodel.INode;
+import org.robolanes.robotclass.conversion.DurationValueConverters;
 
-/** Number literals: range-checked ints, and floats always written with a decimal point. */
-public class LanesValueConverters extends DefaultTerminalConverters {
+/** Number literals: range-checked ints, and floats always written with a decimal point; durations as in robot classes. */
+public class LanesValueConverters extends DurationValueConverters {
 
 	@ValueConverter(rule = "IntValue")
 	public IValueConverter<Integer> intValue() {
@@ -50,9 +50,5 @@ public class LanesValueConverters extends DefaultTerminalConverters {
 				return plain.contains(".") ? plain : plain + ".0";
 			}
 		};
-	}
-
-	private static String abbreviated(String digits) {
-		return digits.length() <= 24 ? digits : digits.substring(0, 12) + "…(" + digits.length() + " digits)";
 	}
 }

@@ -11,11 +11,13 @@ import org.eclipse.xtext.formatting2.regionaccess.ISemanticRegion;
 import org.eclipse.xtext.preferences.MapBasedPreferenceValues;
 import org.robolanes.Action;
 import org.robolanes.Argument;
+import org.robolanes.Duration;
 import org.robolanes.FieldValue;
 import org.robolanes.Import;
 import org.robolanes.Sequence;
 import org.robolanes.StructLiteral;
 import org.robolanes.Variable;
+import org.robolanes.robotclass.formatting2.DurationLayout;
 
 /**
  * Lays out sequences as the shipped examples are written: one import, variable or action per line,
@@ -80,11 +82,17 @@ public class LanesFormatter extends AbstractJavaFormatter {
 			doc.append(comma, space -> space.oneSpace());
 		}
 		doc.surround(regions.keyword("->"), space -> space.oneSpace());
+		doc.surround(regions.keyword("duration"), space -> space.oneSpace());
+		doc.format(action.getDuration());
 		doc.surround(regions.keyword("after"), space -> space.oneSpace());
 		for (Argument argument : action.getArguments()) {
 			doc.surround(regionFor(argument).keyword("="), space -> space.oneSpace());
 			doc.format(argument.getValue());
 		}
+	}
+
+	protected void format(Duration duration, IFormattableDocument doc) {
+		DurationLayout.apply(regionFor(duration), doc);
 	}
 
 	protected void format(StructLiteral literal, IFormattableDocument doc) {

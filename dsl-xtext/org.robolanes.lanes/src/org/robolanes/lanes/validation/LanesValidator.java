@@ -11,6 +11,8 @@ import org.eclipse.emf.common.util.URI;
 import org.eclipse.emf.ecore.EObject;
 import org.eclipse.xtext.EcoreUtil2;
 import org.eclipse.xtext.validation.Check;
+import org.eclipse.xtext.validation.ComposedChecks;
+import org.robolanes.robotclass.validation.DurationValidator;
 import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
 import org.robolanes.Argument;
@@ -46,6 +48,7 @@ import com.google.inject.Inject;
  * {@code after} that fixes it; the issue data of those diagnostics is {@code [action, predecessor]}:
  * "add {@code after predecessor} to {@code action}".
  */
+@ComposedChecks(validators = DurationValidator.class)
 public class LanesValidator extends AbstractLanesValidator {
 
 	@Inject

@@ -3,6 +3,7 @@ package org.robolanes.robotclass.formatting2;
 import org.eclipse.xtext.formatting2.AbstractJavaFormatter;
 import org.eclipse.xtext.formatting2.IFormattableDocument;
 import org.robolanes.ActionDefinition;
+import org.robolanes.Duration;
 import org.robolanes.ResourceComponent;
 import org.robolanes.RobotClass;
 import org.robolanes.StructType;
@@ -25,5 +26,11 @@ public class RobotClassFormatter extends AbstractJavaFormatter {
 
 	protected void format(ActionDefinition action, IFormattableDocument doc) {
 		doc.append(action, line -> line.newLine());
+		doc.surround(regionFor(action).keyword("duration"), space -> space.oneSpace());
+		doc.format(action.getDuration());
+	}
+
+	protected void format(Duration duration, IFormattableDocument doc) {
+		DurationLayout.apply(regionFor(duration), doc);
 	}
 }

@@ -5,6 +5,7 @@ import java.util.List;
 
 import org.eclipse.emf.ecore.EObject;
 import org.eclipse.xtext.validation.Check;
+import org.eclipse.xtext.validation.ComposedChecks;
 import org.robolanes.ActionDefinition;
 import org.robolanes.DataType;
 import org.robolanes.Field;
@@ -17,6 +18,7 @@ import org.robolanes.StructType;
 import org.robolanes.analysis.IssueCodes;
 
 /** The rules of robot classes; each message says what to change. */
+@ComposedChecks(validators = DurationValidator.class)
 public class RobotClassValidator extends AbstractRobotClassValidator {
 
 	/** Structs and resources share one namespace (both become names in generated code). */

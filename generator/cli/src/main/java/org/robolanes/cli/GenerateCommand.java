@@ -28,22 +28,12 @@ final class GenerateCommand {
 
 	int run(List<String> arguments) {
 		Arguments options = Arguments.parse(arguments, List.of("--target", "-o", "--output", "--target-path"), List.of("--dry-run", "--check"));
-		List<String> files = options.positional();
-		if (files.size() != 1) {
-			throw new UsageException("Name exactly one .lanes file to generate code for.");
-		}
+		Path file = ValidSequence.file(options.positional(), "generate code for",
+				"code is generated from a sequence (.lanes file), not from a robot class");
 		String targetName = options.required("--target", "Name a target with --target (see 'robolanes targets'), or give a target folder.");
 		String output = options.value("-o").orElseGet(() -> options.required("--output", "Name the output folder with -o DIR."));
-		Path file = ModelFiles.collect(files).get(0);
-		if (!"lanes".equals(ModelFiles.extensionOf(file))) {
-			throw new UsageException(file + ": code is generated from a sequence (.lanes file), not from a robot class.");
-		}
-		ModelSet models = ModelSet.load(List.of(file));
-		List<Diagnostic> diagnostics = models.validate();
-		if (diagnostics.stream().anyMatch(Diagnostic::isError)) {
-			diagnostics.forEach(d -> out.println(d.toLine()));
-			out.println(ValidateCommand.summary(diagnostics, 1));
-			err.println("robolanes: not generating: " + file + " has errors; fix them first.");
+		Sequence sequence = ValidSequence.load(file, "not generating", out, err);
+		if (sequence == null) {
 			return Main.MODEL_ERRORS;
 		}
 		try {
@@ -53,7 +43,6 @@ final class GenerateCommand {
 			} catch (GenerationException unknown) {
 				throw new UsageException(unknown.getMessage());
 			}
-			Sequence sequence = (Sequence) models.resource(file).getContents().get(0);
 			CodeGenerator.Result result = new CodeGenerator().generate(sequence, target, Path.of(output), options.flag("--dry-run"));
 			report(result, target);
 			return options.flag("--check") && !result.dryRun() ? ToolchainCheck.run(target, result, out, err) : Main.OK;

@@ -31,6 +31,9 @@ public final class Main {
 			      Open the lane editor in your browser: a server on 127.0.0.1 prints the URL.
 			  render FILE.lanes -o OUT.svg
 			      Draw the sequence's lanes as an SVG picture, with the lane editor's layout.
+			  simulate FILE.lanes [--runs N] [--seed S] [--iterations K] [--gantt OUT.svg|OUT.html] [--format text|json]
+			      How long the sequence takes, before it runs: schedule, critical path, slack, bounds,
+			      and with --runs a Monte Carlo distribution of the makespan.
 			  targets [--target-path DIR]...
 			      List the built-in targets and those in the target path (also $ROBOLANES_TARGET_PATH).
 
@@ -61,6 +64,7 @@ public final class Main {
 				case "generate" -> new GenerateCommand(out, err).run(arguments);
 				case "targets" -> new TargetsCommand(out).run(arguments);
 				case "render" -> new RenderCommand(out).run(arguments);
+				case "simulate" -> new SimulateCommand(out, err).run(arguments);
 				case "studio" -> new StudioCommand(out).run(arguments);
 				default -> throw new UsageException("Unknown command '" + args[0] + "'. Run 'robolanes --help' for the commands.");
 			};

@@ -1,5 +1,6 @@
 package org.robolanes.studio.model;
 
+import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -19,11 +20,16 @@ import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
 import org.robolanes.analysis.Labels;
+import org.robolanes.analysis.timing.ActionDurations;
+import org.robolanes.analysis.timing.Schedule;
+import org.robolanes.analysis.timing.TimingAnalysis;
 import org.robolanes.studio.layout.ActionBox;
 import org.robolanes.studio.layout.LaneLayout;
 import org.robolanes.studio.layout.LaneLayout.Box;
 import org.robolanes.studio.layout.LaneLayout.Lane;
+import org.robolanes.studio.layout.TextMetrics;
 import org.robolanes.studio.layout.VariableGrid;
+import org.robolanes.studio.render.GanttChart;
 import org.robolanes.studio.utils.LanesModelTypes;
 
 import com.google.inject.Inject;
@@ -33,7 +39,9 @@ import com.google.inject.Inject;
  * robot class (an empty lane lists what it offers), the actions inside their lanes, the
  * dependencies as arrows. Positions come from {@link LaneLayout} and {@link ActionBox}, the same
  * code {@code robolanes render} uses; labels are placed at their baselines, so the browser draws
- * the diagram as it arrives.
+ * the diagram as it arrives. The timing overlay: each action's duration, the critical path's
+ * actions and arrows marked {@code critical}, and the nominal makespan with its bounds in the
+ * panel's title line (as {@code robolanes simulate} computes them).
  */
 public class LanesGModelFactory implements GModelFactory {
 
@@ -48,19 +56,47 @@ public class LanesGModelFactory implements GModelFactory {
 		GGraph graph = new GGraphBuilder().id("lanes").build();
 		state.clearIndex();
 		if (sequence != null) {
-			graph.getChildren().add(variablesPanel(sequence));
+			TimingAnalysis.Result timing = timing(sequence);
+			graph.getChildren().add(variablesPanel(sequence, timing));
 			LaneLayout.Result layout = layout(sequence);
 			Set<Action> inConflict = new ConcurrencyAnalysis().analyse(sequence).actionsInConflict();
+			CriticalPath critical = CriticalPath.of(timing);
 			for (Lane lane : layout.lanes()) {
-				graph.getChildren().add(lane(lane, layout.actions(), inConflict));
+				graph.getChildren().add(lane(lane, layout.actions(), inConflict, critical));
 			}
 			for (LaneLayout.Arrow arrow : layout.arrows()) {
-				GEdge edge = dependency(arrow);
+				GEdge edge = dependency(arrow, critical);
 				state.indexDependency(edge.getId(), arrow.from(), arrow.to());
 				graph.getChildren().add(edge);
 			}
 		}
 		state.updateRoot(graph);
+	}
+
+	/** The timing of a sequence that can run; none while it has a cycle or an unresolved action. */
+	private static TimingAnalysis.Result timing(Sequence sequence) {
+		try {
+			return TimingAnalysis.analyse(sequence, 1, 0, 1);
+		} catch (IllegalArgumentException cannotRun) {
+			return null;
+		}
+	}
+
+	/** The actions on the critical path, and its arrows as "from to" pairs; empty without a timing. */
+	private record CriticalPath(Set<Action> actions, Set<List<Action>> arrows) {
+		static CriticalPath of(TimingAnalysis.Result timing) {
+			Set<Action> actions = new HashSet<>();
+			Set<List<Action>> arrows = new HashSet<>();
+			if (timing != null) {
+				for (Schedule.Step step : timing.nominal().criticalPath()) {
+					actions.add(step.action());
+					if (step.waitedFor() != null && !step.forResource()) {
+						arrows.add(List.of(step.waitedFor(), step.action()));
+					}
+				}
+			}
+			return new CriticalPath(actions, arrows);
+		}
 	}
 
 	private static LaneLayout.Result layout(Sequence sequence) {
@@ -73,10 +109,16 @@ public class LanesGModelFactory implements GModelFactory {
 	}
 
 	/** The variables above the lanes, in columns ({@link VariableGrid}), under a title. */
-	private static GNode variablesPanel(Sequence sequence) {
+	private static GNode variablesPanel(Sequence sequence, TimingAnalysis.Result timing) {
+		String title = "sequence " + sequence.getName() + " — variables";
 		GNodeBuilder panel = new GNodeBuilder(LanesModelTypes.VARIABLES).id("variables").position(0, 0)
-				.add(new GLabelBuilder(LanesModelTypes.VARIABLES_TITLE).id("variables_title").position(10, 19)
-						.text("sequence " + sequence.getName() + " — variables").build());
+				.add(new GLabelBuilder(LanesModelTypes.VARIABLES_TITLE).id("variables_title").position(10, 19).text(title).build());
+		double titleWidth = TextMetrics.width(title, 12, true) + 24;
+		if (timing != null) {
+			String summary = timingSummary(sequence, timing);
+			panel.add(new GLabelBuilder(LanesModelTypes.TIMING).id("timing").position(titleWidth, 19).text(summary).build());
+			titleWidth += TextMetrics.width(summary, 12, false) + 10;
+		}
 		List<Variable> variables = sequence.getVariables();
 		if (variables.isEmpty()) {
 			panel.add(new GLabelBuilder(LanesModelTypes.VARIABLE).id("variables_none").position(10, 37).text("(none)").build());
@@ -87,11 +129,21 @@ public class LanesGModelFactory implements GModelFactory {
 			panel.add(new GLabelBuilder(LanesModelTypes.VARIABLE).id("variable_" + variables.get(i).getName()).position(10 + at[0], 37 + at[1])
 					.text(Labels.variable(variables.get(i))).build());
 		}
-		double titleWidth = (sequence.getName() == null ? 0 : sequence.getName().length() + 22) * 7.5;
 		return panel.size(Math.max(grid.width(), titleWidth) + 24, 30 + Math.max(VARIABLES_LINE, grid.height()) + 4).build();
 	}
 
-	private GNode lane(Lane lane, Map<Action, Box> boxes, Set<Action> inConflict) {
+	/** {@code takes 7.25 s (4 s to 10.5 s), 2 actions at the default 1 s}: one iteration, as simulate says it. */
+	private static String timingSummary(Sequence sequence, TimingAnalysis.Result timing) {
+		double makespan = timing.nominal().makespan();
+		String summary = "takes " + GanttChart.seconds(makespan) + (sequence.getRepeat() == null ? "" : " per iteration")
+				+ (timing.bounds().lower() == timing.bounds().upper() ? ""
+				: " (" + GanttChart.seconds(timing.bounds().lower()) + " to " + GanttChart.seconds(timing.bounds().upper()) + ")");
+		int defaulted = timing.defaulted().size();
+		return summary + (defaulted == 0 ? "" : ", " + defaulted + (defaulted == 1 ? " action" : " actions") + " at the default "
+				+ GanttChart.seconds(ActionDurations.DEFAULT_SECONDS));
+	}
+
+	private GNode lane(Lane lane, Map<Action, Box> boxes, Set<Action> inConflict, CriticalPath critical) {
 		String resource = lane.resource() == null ? "unknown" : lane.resource().getName();
 		Box band = lane.box();
 		GNodeBuilder node = new GNodeBuilder(LanesModelTypes.LANE).id(LanesModelTypes.laneId(resource)).position(band.x(), band.y())
@@ -111,18 +163,31 @@ public class LanesGModelFactory implements GModelFactory {
 							.position(ActionBox.PADDING, ActionBox.NAME_BASELINE).build())
 					.add(new GLabelBuilder(LanesModelTypes.ACTION_CALL).id(id + "_call").text(Labels.call(action))
 							.position(ActionBox.PADDING, ActionBox.CALL_BASELINE).build());
+			GLabelBuilder duration = new GLabelBuilder(LanesModelTypes.ACTION_DURATION).id(id + "_duration").text(ActionBox.duration(action))
+					.position(box.width() - ActionBox.PADDING, ActionBox.NAME_BASELINE);
+			if (ActionDurations.declared(action) == null) {
+				duration.addCssClass("defaulted");
+			}
+			actionNode.add(duration.build());
 			if (inConflict.contains(action)) {
 				actionNode.addCssClass("conflict");
+			}
+			if (critical.actions().contains(action)) {
+				actionNode.addCssClass("critical");
 			}
 			node.add(actionNode.build());
 		}
 		return node.build();
 	}
 
-	private static GEdge dependency(LaneLayout.Arrow arrow) {
+	private static GEdge dependency(LaneLayout.Arrow arrow, CriticalPath critical) {
 		List<GPoint> bends = arrow.points().subList(1, arrow.points().size() - 1).stream().map(p -> GraphUtil.point(p[0], p[1])).toList();
-		return new GEdgeBuilder(LanesModelTypes.DEPENDENCY).id(LanesModelTypes.dependencyId(arrow.from().getName(), arrow.to().getName()))
+		GEdgeBuilder edge = new GEdgeBuilder(LanesModelTypes.DEPENDENCY).id(LanesModelTypes.dependencyId(arrow.from().getName(), arrow.to().getName()))
 				.sourceId(LanesModelTypes.actionId(arrow.from().getName())).targetId(LanesModelTypes.actionId(arrow.to().getName()))
-				.addRoutingPoints(bends).build();
+				.addRoutingPoints(bends);
+		if (critical.arrows().contains(List.of(arrow.from(), arrow.to()))) {
+			edge.addCssClass("critical");
+		}
+		return edge.build();
 	}
 }

@@ -10,6 +10,7 @@ import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
 import org.robolanes.analysis.Labels;
+import org.robolanes.analysis.timing.ActionDurations;
 import org.robolanes.studio.layout.ActionBox;
 import org.robolanes.studio.layout.LaneLayout;
 import org.robolanes.studio.layout.VariableGrid;
@@ -79,6 +80,9 @@ public final class LaneSvg {
 					+ " stroke=\"%s\" stroke-width=\"%s\"/>%n", box.x(), box.y(), box.width(), box.height(), conflict ? "#c62828" : "#4a78b0",
 					conflict ? "2.5" : "1.5"));
 			svg.append("    ").append(text(box.x() + ActionBox.PADDING, box.y() + ActionBox.NAME_BASELINE, action.getName(), "font-weight=\"bold\" fill=\"#1f2d3d\""));
+			svg.append("    ").append(text(box.x() + box.width() - ActionBox.PADDING, box.y() + ActionBox.NAME_BASELINE, ActionBox.duration(action),
+					"class=\"duration\" text-anchor=\"end\" font-size=\"11\" fill=\"#6b7c8f\""
+							+ (ActionDurations.declared(action) == null ? " font-style=\"italic\"" : "")));
 			svg.append("    ").append(text(box.x() + ActionBox.PADDING, box.y() + ActionBox.CALL_BASELINE, Labels.call(action), "fill=\"#33475b\"")).append("  </g>\n");
 		}
 		return svg.append("</svg>\n").toString();

@@ -21,6 +21,8 @@ public final class LanesModelTypes {
 	public static final String ACTION = "node:action";
 	public static final String ACTION_NAME = "label:action-name";
 	public static final String ACTION_CALL = "label:action-call";
+	public static final String ACTION_DURATION = "label:action-duration";
+	public static final String TIMING = "label:timing";
 	public static final String DEPENDENCY = "edge:dependency";
 
 	/** The type a palette entry creates for one action definition: {@code node:action:Base.MoveTo}. */
