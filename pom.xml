@@ -45,12 +45,15 @@
     <module>dsl-xtext/org.robolanes.lanes</module>
     <module>dsl-xtext/org.robolanes.lanes.ide</module>
     <module>generator/org.robolanes.generator</module>
+    <module>design</module>
     <module>tests/org.robolanes.lanes.tests</module>
     <module>tests/org.robolanes.generator.tests</module>
+    <module>tests/org.robolanes.design.tests</module>
     <module>studio</module>
     <module>generator/cli</module>
     <module>bench</module>
     <module>updatesite/org.robolanes.feature</module>
+    <module>updatesite/org.robolanes.design.feature</module>
     <module>updatesite</module>
   </modules>
 

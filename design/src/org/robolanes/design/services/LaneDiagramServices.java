@@ -1,0 +1,54 @@
+package org.robolanes.design.services;
+
+import org.eclipse.emf.ecore.util.EcoreUtil;
+import org.robolanes.Action;
+import org.robolanes.Sequence;
+import org.robolanes.Variable;
+import org.robolanes.analysis.ConcurrencyAnalysis;
+
+/**
+ * The Java services of the Lane Diagram ({@code description/robolanes.odesign}), called from its AQL
+ * expressions as {@code self.callLabel()}: Sirius passes the receiver as the first argument. Plain
+ * EMF on the RoboLanes meta-model, no Sirius API, so that all of it is tested without Sirius.
+ */
+public class LaneDiagramServices {
+
+	private final ConcurrencyAnalysis analysis = new ConcurrencyAnalysis();
+
+	/** {@code MoveTo(target = cup) -> arrived}: the call as the sequence language writes it, without the lane. */
+	public String callLabel(Action action) {
+		return Notation.call(action);
+	}
+
+	/** {@code cup: Vector3 = {x: 1.2, y: 0.4, z: 0.8}} */
+	public String variableLabel(Variable variable) {
+		return Notation.variable(variable);
+	}
+
+	/**
+	 * Whether the action is drawn in red: it is in a cycle, a forbidden overlap or a data race. This is
+	 * the analysis the validator reports those errors from; it runs once per action drawn, which costs
+	 * well under a millisecond for sequences of the size one lays out by hand.
+	 */
+	public boolean isInConflict(Action action) {
+		return action.eContainer() instanceof Sequence sequence && analysis.analyse(sequence).actionsInConflict().contains(action);
+	}
+
+	/**
+	 * Finishes an action the palette tool just added to a sequence with its definition set: gives it a
+	 * name no other action or variable has and binds every parameter to a default value, so that the
+	 * sequence can be saved as text at once.
+	 */
+	public Action completeNewAction(Action action) {
+		NewActions.complete(action);
+		return action;
+	}
+
+	/** Deletes an action and every {@code after} that names it, so no dependency is left dangling; returns its sequence. */
+	public Sequence removeAction(Action action) {
+		Sequence sequence = (Sequence) action.eContainer();
+		sequence.getActions().forEach(successor -> successor.getAfter().remove(action));
+		EcoreUtil.remove(action);
+		return sequence;
+	}
+}
