@@ -5,11 +5,15 @@ import org.robolanes.Action;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
+import org.robolanes.analysis.Labels;
+import org.robolanes.analysis.SequenceNames;
+import org.robolanes.analysis.Values;
 
 /**
  * The Java services of the Lane Diagram ({@code description/robolanes.odesign}), called from its AQL
  * expressions as {@code self.callLabel()}: Sirius passes the receiver as the first argument. Plain
- * EMF on the RoboLanes meta-model, no Sirius API, so that all of it is tested without Sirius.
+ * EMF on the RoboLanes meta-model, no Sirius API, so that all of it is tested without Sirius; labels,
+ * names and default values are those of the studio's lane editor.
  */
 public class LaneDiagramServices {
 
@@ -17,12 +21,12 @@ public class LaneDiagramServices {
 
 	/** {@code MoveTo(target = cup) -> arrived}: the call as the sequence language writes it, without the lane. */
 	public String callLabel(Action action) {
-		return Notation.call(action);
+		return Labels.call(action);
 	}
 
 	/** {@code cup: Vector3 = {x: 1.2, y: 0.4, z: 0.8}} */
 	public String variableLabel(Variable variable) {
-		return Notation.variable(variable);
+		return Labels.variable(variable);
 	}
 
 	/**
@@ -36,12 +40,23 @@ public class LaneDiagramServices {
 
 	/**
 	 * Finishes an action the palette tool just added to a sequence with its definition set: gives it a
-	 * name no other action or variable has and binds every parameter to a default value, so that the
-	 * sequence can be saved as text at once.
+	 * name no other action or variable has and binds every parameter (to a variable of its type if the
+	 * sequence has one, else to a zero value), so that the sequence can be saved as text at once.
 	 */
 	public Action completeNewAction(Action action) {
-		NewActions.complete(action);
+		Sequence sequence = (Sequence) action.eContainer();
+		action.setName(SequenceNames.fresh(action.getDefinition().getName(), sequence));
+		Values.bindEveryParameter(action, sequence);
 		return action;
+	}
+
+	/**
+	 * Whether the direct edit may rename the action to this: an identifier of the sequence language,
+	 * no keyword, unused in the sequence. Any other text leaves the name as it was; the text file could
+	 * not be saved otherwise.
+	 */
+	public boolean isFreeName(Action action, String name) {
+		return action.eContainer() instanceof Sequence sequence && SequenceNames.problemWith(name, sequence) == null;
 	}
 
 	/** Deletes an action and every {@code after} that names it, so no dependency is left dangling; returns its sequence. */

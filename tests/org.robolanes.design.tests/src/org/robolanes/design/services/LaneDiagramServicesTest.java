@@ -128,10 +128,29 @@ class LaneDiagramServicesTest {
 	void aNewActionIsNamedAfterItsDefinitionAvoidingNamesInUse() {
 		Sequence grasp = sequence("service-robot/grasp.lanes");
 		ActionDefinition openGripper = grasp.getActions().get(1).getDefinition();
-		grasp.getVariables().get(0).setName("openGripper");
+		grasp.getVariables().get(0).setName("openGripper1");
 		Action first = newAction(grasp, openGripper);
 		Action second = newAction(grasp, openGripper);
 		assertEquals(List.of("openGripper2", "openGripper3"), List.of(first.getName(), second.getName()));
+	}
+
+	/** A parameter is bound to a variable of its type where the sequence has one, as the studio does. */
+	@Test
+	void aNewActionTakesAVariableOfTheParametersType() {
+		Sequence grasp = sequence("service-robot/grasp.lanes");
+		Action moveTo = newAction(grasp, grasp.getActions().get(0).getDefinition());
+		assertEquals("MoveTo(target = cup)", services.callLabel(moveTo));
+	}
+
+	@Test
+	void theDirectEditAcceptsOnlyAFreeIdentifier() {
+		Sequence grasp = sequence("service-robot/grasp.lanes");
+		Action first = grasp.getActions().get(0);
+		assertTrue(services.isFreeName(first, "driveToCup"));
+		assertFalse(services.isFreeName(first, grasp.getActions().get(1).getName()), "the name of another action");
+		assertFalse(services.isFreeName(first, "cup"), "the name of a variable");
+		assertFalse(services.isFreeName(first, "repeat"), "a keyword");
+		assertFalse(services.isFreeName(first, "drive to cup"), "not an identifier");
 	}
 
 	@Test

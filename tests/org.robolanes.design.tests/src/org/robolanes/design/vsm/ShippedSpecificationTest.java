@@ -77,6 +77,12 @@ class ShippedSpecificationTest {
 		Element action = element(vsm, ACTION);
 		assertEquals(TOOLS + "/@ownedTools[name='RenameAction']", action.getAttribute("labelDirectEdit"));
 		assertEquals(TOOLS + "/@ownedTools[name='DeleteAction']", action.getAttribute("deletionDescription"));
+		Element rename = element(vsm, TOOLS + "/@ownedTools[name='RenameAction']");
+		Element onlyIfFree = VsmXml.children(VsmXml.children(rename, "initialOperation").get(0), "firstModelOperations").get(0);
+		assertEquals("If", VsmXml.type(onlyIfFree));
+		assertEquals("aql:self.isFreeName(arg0)", onlyIfFree.getAttribute("conditionExpression"));
+		assertEquals("aql:false", element(vsm, TOOLS + "/@ownedTools[name='KeepInText']").getAttribute("precondition"),
+				"Sirius disables Delete where a delete tool's precondition is false");
 		for (String keptInText : List.of(LANES, LANE, DIAGRAM + "/@defaultLayer/@containerMappings[name='Variables']")) {
 			assertEquals(TOOLS + "/@ownedTools[name='KeepInText']", element(vsm, keptInText).getAttribute("deletionDescription"), keptInText);
 		}

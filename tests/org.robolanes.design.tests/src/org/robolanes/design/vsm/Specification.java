@@ -43,6 +43,6 @@ final class Specification {
 	}
 
 	static VsmChecker.Result check(String text) throws IOException {
-		return new VsmChecker(metamodel(), Specification.class.getClassLoader()).check(parse(text));
+		return new VsmChecker(metamodel(), SiriusVocabulary.shipped(), Specification.class.getClassLoader()).check(parse(text));
 	}
 }

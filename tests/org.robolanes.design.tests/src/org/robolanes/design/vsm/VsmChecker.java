@@ -1,9 +1,9 @@
 package org.robolanes.design.vsm;
 
 import java.lang.reflect.Method;
-import java.lang.reflect.Modifier;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -14,27 +14,34 @@ import org.eclipse.emf.ecore.EClassifier;
 import org.eclipse.emf.ecore.EPackage;
 import org.eclipse.emf.ecore.EReference;
 import org.eclipse.emf.ecore.EStructuralFeature;
+import org.robolanes.design.vsm.SiriusVocabulary.Feature;
+import org.robolanes.design.vsm.SiriusVocabulary.Kind;
+import org.robolanes.design.vsm.SiriusVocabulary.SiriusClass;
 import org.w3c.dom.Attr;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.NamedNodeMap;
 
 /**
- * Checks a Sirius viewpoint specification against what it names outside Sirius, which Sirius itself
- * only finds out when someone opens a diagram:
+ * Checks a Sirius viewpoint specification against Sirius's meta-model and against what it names
+ * outside Sirius, which Sirius itself only finds out when someone opens a diagram:
  * <ul>
+ * <li>every element and attribute is a feature of its Sirius class ({@link SiriusVocabulary}),
+ * contained classes fit, enumeration values and system colours exist, required features are set;</li>
  * <li>type names ({@code domainClass}, {@code typeName}, AQL type literals) name classes of the meta-model;</li>
  * <li>feature names ({@code SetValue}/{@code Unset.featureName}, {@code CreateInstance.referenceName}
  * and the navigations in AQL expressions) exist in the meta-model, on the class itself where the
  * context is known (inside a {@code CreateInstance});</li>
- * <li>references to elements of the file itself resolve, to an element of the right kind;</li>
+ * <li>references to elements of the file itself ({@code [name='…']} fragments) resolve, to an element
+ * of the class the reference wants (a mapping for {@code sourceMapping}, a delete tool for
+ * {@code deletionDescription});</li>
  * <li>services called from AQL are public methods of the Java extensions, with the receiver as first parameter.</li>
  * </ul>
  * Expressions are read as text: a navigation is {@code .name} not followed by {@code (}, a call is
  * {@code .name(} or {@code ->name(}. Sirius's own model is not at hand, so its navigations are allowed
  * by name ({@link #SIRIUS_NAVIGATIONS}), as are AQL's standard services ({@link #AQL_SERVICES}).
  */
-public final class VsmChecker {
+final class VsmChecker {
 
 	/** What was found, and how much was looked at (so that a test can tell a check that saw nothing). */
 	public record Result(List<String> problems, int expressions, int references, int serviceCalls) {
@@ -68,65 +75,22 @@ public final class VsmChecker {
 			"matches", "replace", "replaceAll", "trim", "tokenize", "index", "lastIndex", "equalsIgnoreCase", "prefix",
 			"toInteger", "toReal", "abs", "floor", "round", "div", "mod");
 
-	private static final Set<String> NODE_MAPPINGS = Set.of("nodeMappings", "subNodeMappings", "borderedNodeMappings");
-	private static final Set<String> CONTAINER_MAPPINGS = Set.of("containerMappings", "subContainerMappings");
-
-	private static final ReferenceKind MAPPING = ReferenceKind.element("a mapping", Set.of("nodeMappings", "subNodeMappings",
-			"borderedNodeMappings", "containerMappings", "subContainerMappings", "edgeMappings"));
-	private static final ReferenceKind NODE_MAPPING = ReferenceKind.element("a node mapping", NODE_MAPPINGS);
-	private static final ReferenceKind CONTAINER_MAPPING = ReferenceKind.element("a container mapping", CONTAINER_MAPPINGS);
-
-	/** What each reference attribute must point at; other {@code //@...} values must at least resolve. */
-	private static final Map<String, ReferenceKind> REFERENCE_KINDS = Map.ofEntries(
-			Map.entry("sourceMapping", MAPPING),
-			Map.entry("targetMapping", MAPPING),
-			Map.entry("mapping", MAPPING),
-			Map.entry("mappings", MAPPING),
-			Map.entry("reusedMappings", MAPPING),
-			Map.entry("extraMappings", MAPPING),
-			Map.entry("extraSourceMappings", MAPPING),
-			Map.entry("extraTargetMappings", MAPPING),
-			Map.entry("nodeMappings", NODE_MAPPING),
-			Map.entry("reusedNodeMappings", NODE_MAPPING),
-			Map.entry("reusedBorderedNodeMappings", NODE_MAPPING),
-			Map.entry("containerMappings", CONTAINER_MAPPING),
-			Map.entry("reusedContainerMappings", CONTAINER_MAPPING),
-			Map.entry("edgeMappings", ReferenceKind.element("an edge mapping", Set.of("edgeMappings"))),
-			Map.entry("deletionDescription", ReferenceKind.tool("DeleteElementDescription")),
-			Map.entry("labelDirectEdit", ReferenceKind.tool("DirectEditLabel")),
-			Map.entry("doubleClickDescription", ReferenceKind.tool("DoubleClickDescription")),
-			Map.entry("reconnections", ReferenceKind.tool("ReconnectEdgeDescription")),
-			Map.entry("dropDescriptions", ReferenceKind.tool("ContainerDropDescription")));
-
-	/** Reference attributes an element of this kind cannot do without. */
-	private static final Map<String, List<String>> REQUIRED_REFERENCES = Map.of(
-			"edgeMappings", List.of("sourceMapping", "targetMapping"),
-			"NodeCreationDescription", List.of("nodeMappings"),
-			"ContainerCreationDescription", List.of("containerMappings"),
-			"EdgeCreationDescription", List.of("edgeMappings"));
-
 	/** Model operations that run their sub-operations in their own context. */
 	private static final Set<String> CONTEXT_PRESERVING = Set.of("SetValue", "Unset", "If", "Let");
 
 	/** What the feature interpreter ({@code feature:}) offers besides the meta-model's features. */
 	private static final Set<String> FEATURE_INTERPRETER_EXTRAS = Set.of("eContents", "eAllContents", "eContainer", "eClass", "eCrossReferences");
 
-	private record ReferenceKind(String description, Predicate<Element> accepts) {
-		static ReferenceKind element(String description, Set<String> elementNames) {
-			return new ReferenceKind(description, element -> elementNames.contains(element.getLocalName()));
-		}
-
-		static ReferenceKind tool(String type) {
-			return new ReferenceKind("a " + type, element -> VsmXml.type(element).equals(type));
-		}
-	}
+	private static final String SYSTEM_COLOR = "environment:/viewpoint#//@systemColors/@entries[name='";
 
 	private final EPackage metamodel;
+	private final SiriusVocabulary sirius;
 	private final ClassLoader classLoader;
 
-	/** Checks against this meta-model; Java extensions are loaded through the given class loader. */
-	public VsmChecker(EPackage metamodel, ClassLoader classLoader) {
+	/** Checks against this meta-model and Sirius's; Java extensions are loaded through the given class loader. */
+	VsmChecker(EPackage metamodel, SiriusVocabulary sirius, ClassLoader classLoader) {
 		this.metamodel = metamodel;
+		this.sirius = sirius;
 		this.classLoader = classLoader;
 	}
 
@@ -138,6 +102,8 @@ public final class VsmChecker {
 	private final class Run {
 
 		private final Document vsm;
+		/** The Sirius class of each element whose class is known. */
+		private final Map<Element, SiriusClass> classes = new HashMap<>();
 		private final List<String> problems = new ArrayList<>();
 		private final List<Method> services = new ArrayList<>();
 		private int expressions;
@@ -149,6 +115,8 @@ public final class VsmChecker {
 		}
 
 		Result result() {
+			Element root = vsm.getDocumentElement();
+			checkStructure(root, sirius.className(root.getNamespaceURI(), root.getLocalName()), "the root element");
 			List<Element> elements = VsmXml.elements(vsm);
 			elements.stream().filter(e -> e.getLocalName().equals("ownedJavaExtensions")).forEach(this::loadServices);
 			for (Element element : elements) {
@@ -156,7 +124,6 @@ public final class VsmChecker {
 				checkClassName(element, "domainClass");
 				checkClassName(element, "typeName");
 				checkOperationFeatures(element);
-				checkRequiredReferences(element);
 				NamedNodeMap attributes = element.getAttributes();
 				for (int i = 0; i < attributes.getLength(); i++) {
 					Attr attribute = (Attr) attributes.item(i);
@@ -169,6 +136,94 @@ public final class VsmChecker {
 
 		private void problem(Element element, String attribute, String value, String what) {
 			problems.add(VsmXml.describe(element) + ", " + attribute + " \"" + value + "\": " + what);
+		}
+
+		/**
+		 * The element against Sirius's meta-model, then its children: its class exists ({@code wanted} is
+		 * the class its containing feature declares, or its xsi:type's), every attribute and child element is
+		 * a feature of that class, enumeration values are literals, contained classes fit the feature's type,
+		 * required features are there, and colours are Sirius's system colours.
+		 */
+		private void checkStructure(Element element, String className, String declaredBy) {
+			SiriusClass type = className == null ? null : sirius.get(className);
+			if (type == null) {
+				problem(element, "xsi:type", element.getAttributeNS(VsmXml.XSI, "type"), "is not a class of Sirius's specification meta-model"
+						+ " that sirius-metamodel.txt knows (" + declaredBy + ")");
+				return;
+			}
+			classes.put(element, type);
+			NamedNodeMap attributes = element.getAttributes();
+			for (int i = 0; i < attributes.getLength(); i++) {
+				Attr attribute = (Attr) attributes.item(i);
+				if (attribute.getNamespaceURI() == null) {
+					checkAttribute(element, type, attribute.getLocalName(), attribute.getValue());
+				}
+			}
+			for (Element child : VsmXml.children(element, null)) {
+				Feature feature = type.features().get(child.getLocalName());
+				if (feature == null) {
+					problem(child, "<" + child.getLocalName() + ">", "", type.simpleName() + " has no feature '" + child.getLocalName() + "'");
+				} else if (feature.kind() == Kind.ATTRIBUTE) {
+					checkLiteral(child, feature, child.getTextContent().strip());
+				} else {
+					checkChild(child, feature);
+				}
+			}
+			for (Feature feature : type.features().values()) {
+				if (feature.required() && element.getAttribute(feature.name()).isEmpty() && VsmXml.children(element, feature.name()).isEmpty()) {
+					problem(element, feature.name(), "", "is required on " + type.simpleName());
+				}
+			}
+		}
+
+		private void checkAttribute(Element element, SiriusClass type, String name, String value) {
+			Feature feature = type.features().get(name);
+			if (feature == null) {
+				problem(element, name, value, type.simpleName() + " has no feature '" + name + "'");
+			} else if (feature.kind() == Kind.CONTAINS) {
+				problem(element, name, value, "is a containment, written as child elements, not as an attribute");
+			} else if (feature.kind() == Kind.ATTRIBUTE) {
+				for (String literal : feature.many() ? value.trim().split("\\s+") : new String[] { value }) {
+					checkLiteral(element, feature, literal);
+				}
+			}
+		}
+
+		private void checkLiteral(Element element, Feature feature, String value) {
+			List<String> literals = sirius.literals(feature.type());
+			if (literals != null && !literals.contains(value)) {
+				problem(element, feature.name(), value, "is not one of " + String.join(", ", literals));
+			}
+		}
+
+		private void checkChild(Element child, Feature feature) {
+			String xsiType = child.getAttributeNS(VsmXml.XSI, "type");
+			String className = xsiType.isEmpty() ? feature.type()
+					: sirius.className(child.lookupNamespaceURI(xsiType.substring(0, Math.max(0, xsiType.indexOf(':')))), xsiType.substring(xsiType.indexOf(':') + 1));
+			if (feature.kind() == Kind.REFERS) {
+				checkHref(child, feature, className);
+				return;
+			}
+			SiriusClass type = className == null ? null : sirius.get(className);
+			if (type != null && !type.isA(feature.type())) {
+				problem(child, "xsi:type", xsiType, "a " + type.simpleName() + " is not a " + simpleName(feature.type()) + ", which "
+						+ child.getLocalName() + " holds");
+			}
+			checkStructure(child, className, "in " + child.getLocalName() + ", which holds " + simpleName(feature.type()));
+		}
+
+		/** A cross reference written as an element with an href: to the meta-model, or to one of Sirius's system colours. */
+		private void checkHref(Element child, Feature feature, String className) {
+			String href = child.getAttribute("href");
+			SiriusClass type = className == null ? null : sirius.get(className);
+			if (href.isEmpty()) {
+				problem(child, "href", href, "a reference needs an href");
+			} else if (type != null && !type.isA(feature.type())) {
+				problem(child, "xsi:type", className, "a " + type.simpleName() + " is not a " + simpleName(feature.type()));
+			} else if (href.startsWith("environment:") && !(href.startsWith(SYSTEM_COLOR) && href.endsWith("']")
+					&& sirius.isSystemColor(href.substring(SYSTEM_COLOR.length(), href.length() - 2)))) {
+				problem(child, "href", href, "names no system colour of Sirius");
+			}
 		}
 
 		private void loadServices(Element extension) {
@@ -308,25 +363,23 @@ public final class VsmChecker {
 			if (!value.startsWith("//@")) {
 				return;
 			}
-			ReferenceKind kind = REFERENCE_KINDS.get(attribute);
+			SiriusClass owner = classes.get(element);
+			Feature feature = owner == null ? null : owner.features().get(attribute);
 			for (String fragment : value.trim().split("\\s+")) {
 				references++;
 				VsmXml.Resolution resolution = VsmXml.resolve(vsm, fragment);
+				SiriusClass target = resolution.element() == null ? null : classes.get(resolution.element());
 				if (resolution.element() == null) {
 					problem(element, attribute, fragment, "refers to nothing in this file: the fragment " + resolution.failure());
-				} else if (kind != null && !kind.accepts().test(resolution.element())) {
-					problem(element, attribute, fragment, "must refer to " + kind.description() + ", not to " + VsmXml.describe(resolution.element()));
+				} else if (feature != null && feature.type() != null && target != null && !target.isA(feature.type())) {
+					problem(element, attribute, fragment, "refers to " + VsmXml.describe(resolution.element()) + ", a " + target.simpleName()
+							+ ", where a " + simpleName(feature.type()) + " is needed");
 				}
 			}
 		}
+	}
 
-		private void checkRequiredReferences(Element element) {
-			String kind = element.getLocalName().equals("edgeMappings") ? "edgeMappings" : VsmXml.type(element);
-			for (String attribute : REQUIRED_REFERENCES.getOrDefault(kind, List.of())) {
-				if (element.getAttribute(attribute).isEmpty()) {
-					problem(element, attribute, "", "is required");
-				}
-			}
-		}
+	private static String simpleName(String className) {
+		return className.substring(className.lastIndexOf('.') + 1);
 	}
 }

@@ -40,6 +40,12 @@ class VsmCheckerTest {
 			aql:diagram.target.actions                       | aql:self.target.actions             | navigates 'target', a feature of no class of robolanes
 			aql:self.variableLabel()                         | aql:self.variableLabel(self)        | calls 'variableLabel' with 1 argument(s) after the receiver, but the Java extension's takes 0
 			aql:self.isInConflict()                          | aql:self.hasConflicts()             | calls 'hasConflicts', which no Java extension and no AQL service offers
+			childrenPresentation="VerticalStack"             | childrenLayout="VerticalStack"      | childrenLayout "VerticalStack": ContainerMapping has no feature 'childrenLayout'
+			childrenPresentation="VerticalStack"             | childrenPresentation="Vertical"     | childrenPresentation "Vertical": is not one of FreeForm, List, HorizontalStack, VerticalStack
+			labelPosition="node">                            | labelPosition="inside">             | labelPosition "inside": is not one of border, node
+			xsi:type="tool_1:Unset"                          | xsi:type="tool_1:Remove"            | xsi:type "tool_1:Remove": is not a class of Sirius's specification meta-model that sirius-metamodel.txt knows
+			@entries[name='red']                             | @entries[name='crimson']            | color, href "environment:/viewpoint#//@systemColors/@entries[name='crimson']": names no system colour of Sirius
+			<sourceVariable name="source"/>                  | ''                                  | ownedTools 'CreateDependency', sourceVariable "": is required on EdgeCreationDescription
 			""")
 	void aBrokenNameIsReported(String original, String replacement, String expectedProblem) throws IOException {
 		assertReported(original, replacement, expectedProblem);
@@ -60,7 +66,32 @@ class VsmCheckerTest {
 	void aReferenceToTheWrongKindOfElementIsReported() throws IOException {
 		assertReported("@ownedTools[name='RenameAction']", "@ownedTools[name='DeleteAction']",
 				"labelDirectEdit \"//@ownedViewpoints[name='RoboLanes']/@ownedRepresentations[name='Lane%20Diagram']/@defaultLayer/@toolSections.0"
-						+ "/@ownedTools[name='DeleteAction']\": must refer to a DirectEditLabel, not to ownedTools 'DeleteAction'");
+						+ "/@ownedTools[name='DeleteAction']\": refers to ownedTools 'DeleteAction', a DeleteElementDescription, where a DirectEditLabel is needed");
+	}
+
+	@Test
+	void anElementThatIsNoFeatureOfItsClassIsReported() throws IOException {
+		List<String> problems = Specification.check(broken("<mask mask=\"{0}\"/>", "<editMask mask=\"{0}\"/>")).problems();
+		assertEquals(List.of("editMask, <editMask> \"\": DirectEditLabel has no feature 'editMask'",
+				"ownedTools 'RenameAction', mask \"\": is required on DirectEditLabel"), problems);
+	}
+
+	/** A container's style where a node's belongs: reported as the wrong class, then its features that a node style lacks. */
+	@Test
+	void aContainedElementOfTheWrongClassIsReported() throws IOException {
+		List<String> problems = Specification.check(broken("<style xsi:type=\"style:SquareDescription\" borderSizeComputationExpression=\"2\"",
+				"<style xsi:type=\"style:FlatContainerStyleDescription\" borderSizeComputationExpression=\"2\"")).problems();
+		assertEquals("style, xsi:type \"style:FlatContainerStyleDescription\": a FlatContainerStyleDescription is not a NodeStyleDescription,"
+				+ " which style holds", problems.get(0));
+		assertTrue(problems.contains("style, labelPosition \"node\": FlatContainerStyleDescription has no feature 'labelPosition'"), problems.toString());
+	}
+
+	/** Many-valued enumeration attributes are written as elements of their own: their values are checked too. */
+	@Test
+	void anEnumerationValueWrittenAsAnElementIsReported() throws IOException {
+		String text = Specification.text().replaceFirst("<labelFormat>bold</labelFormat>", "<labelFormat>heavy</labelFormat>");
+		assertEquals(List.of("labelFormat, labelFormat \"heavy\": is not one of italic, bold, underline, strike_through"),
+				Specification.check(text).problems());
 	}
 
 	@Test
@@ -72,7 +103,7 @@ class VsmCheckerTest {
 	@Test
 	void aMissingRequiredReferenceIsReported() throws IOException {
 		String edge = "edgeMappings=\"//@ownedViewpoints[name='RoboLanes']/@ownedRepresentations[name='Lane%20Diagram']/@defaultLayer/@edgeMappings[name='Dependency']\"";
-		assertReported(edge, "", "ownedTools 'CreateDependency', edgeMappings \"\": is required");
+		assertReported(edge, "", "ownedTools 'CreateDependency', edgeMappings \"\": is required on EdgeCreationDescription");
 	}
 
 	@Test

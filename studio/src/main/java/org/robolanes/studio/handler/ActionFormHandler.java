@@ -11,6 +11,7 @@ import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.Types;
+import org.robolanes.analysis.Values;
 import org.robolanes.studio.handler.ActionFormActions.Parameter;
 import org.robolanes.studio.handler.ActionFormActions.RequestActionFormAction;
 import org.robolanes.studio.handler.ActionFormActions.Result;

@@ -11,11 +11,11 @@ import org.eclipse.glsp.server.operations.CreateOperationHandler;
 import org.eclipse.glsp.server.operations.Operation;
 import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
-import org.robolanes.Argument;
-import org.robolanes.Parameter;
 import org.robolanes.ResourceComponent;
 import org.robolanes.RobolanesFactory;
 import org.robolanes.Sequence;
+import org.robolanes.analysis.SequenceNames;
+import org.robolanes.analysis.Values;
 import org.robolanes.studio.utils.LanesModelTypes;
 
 /**
@@ -55,12 +55,7 @@ public class CreateActionHandler extends SequenceEditHandler<CreateNodeOperation
 			Action action = RobolanesFactory.eINSTANCE.createAction();
 			action.setName(SequenceNames.fresh(definition.getName(), model));
 			action.setDefinition(definition);
-			for (Parameter parameter : definition.getParameters()) {
-				Argument argument = RobolanesFactory.eINSTANCE.createArgument();
-				argument.setParameter(parameter);
-				argument.setValue(Values.defaultFor(parameter.getType(), model));
-				action.getArguments().add(argument);
-			}
+			Values.bindEveryParameter(action, model);
 			predecessor.ifPresent(action.getAfter()::add);
 			model.getActions().add(action);
 		});

@@ -1,12 +1,15 @@
-package org.robolanes.studio.handler;
+package org.robolanes.analysis;
 
 import java.util.ArrayList;
 import java.util.List;
 
+import org.robolanes.Action;
+import org.robolanes.Argument;
 import org.robolanes.DataType;
 import org.robolanes.Expression;
 import org.robolanes.Field;
 import org.robolanes.FieldValue;
+import org.robolanes.Parameter;
 import org.robolanes.PrimitiveKind;
 import org.robolanes.PrimitiveType;
 import org.robolanes.RobolanesFactory;
@@ -15,10 +18,9 @@ import org.robolanes.StructLiteral;
 import org.robolanes.StructType;
 import org.robolanes.Variable;
 import org.robolanes.VariableReference;
-import org.robolanes.analysis.Types;
 
-/** Values the diagram puts into calls: defaults for new actions, and what a user picks in the call form. */
-final class Values {
+/** Values the lane diagrams (studio and Sirius viewpoint) put into calls: defaults for new actions, and what a user picks or types. */
+public final class Values {
 
 	private static final RobolanesFactory MODEL = RobolanesFactory.eINSTANCE;
 
@@ -26,17 +28,27 @@ final class Values {
 	}
 
 	/** The variables whose values a parameter of this type accepts. */
-	static List<Variable> choices(Sequence sequence, DataType type) {
+	public static List<Variable> choices(Sequence sequence, DataType type) {
 		return sequence.getVariables().stream().filter(v -> v.getType() != null && Types.isAssignable(type, v.getType())).toList();
 	}
 
 	/** A variable of the parameter's type if the sequence has one, else the type's zero value. */
-	static Expression defaultFor(DataType type, Sequence sequence) {
+	public static Expression defaultFor(DataType type, Sequence sequence) {
 		List<Variable> choices = choices(sequence, type);
 		return choices.isEmpty() ? zero(type, new ArrayList<>()) : reference(choices.get(0));
 	}
 
-	static VariableReference reference(Variable variable) {
+	/** Binds every parameter of the action's definition to its {@link #defaultFor default}: a new action that saves as valid text. */
+	public static void bindEveryParameter(Action action, Sequence sequence) {
+		for (Parameter parameter : action.getDefinition().getParameters()) {
+			Argument argument = MODEL.createArgument();
+			argument.setParameter(parameter);
+			argument.setValue(defaultFor(parameter.getType(), sequence));
+			action.getArguments().add(argument);
+		}
+	}
+
+	public static VariableReference reference(Variable variable) {
 		VariableReference reference = MODEL.createVariableReference();
 		reference.setVariable(variable);
 		return reference;
@@ -72,7 +84,7 @@ final class Values {
 	 * What a user typed for a parameter of a primitive type: a literal of that type, or null when
 	 * the text is not one (a struct value is chosen as a variable, never typed).
 	 */
-	static Expression literal(DataType type, String text) {
+	public static Expression literal(DataType type, String text) {
 		if (!(type instanceof PrimitiveType primitive)) {
 			return null;
 		}

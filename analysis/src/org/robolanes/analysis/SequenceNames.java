@@ -1,4 +1,4 @@
-package org.robolanes.studio.handler;
+package org.robolanes.analysis;
 
 import java.util.Set;
 import java.util.regex.Pattern;
@@ -8,8 +8,8 @@ import java.util.stream.Stream;
 import org.robolanes.NamedElement;
 import org.robolanes.Sequence;
 
-/** Names the diagram gives or accepts: identifiers of the sequence language, unique in the sequence. */
-final class SequenceNames {
+/** Names the lane diagrams (studio and Sirius viewpoint) give or accept: identifiers of the sequence language, unique in the sequence. */
+public final class SequenceNames {
 
 	private static final Pattern IDENTIFIER = Pattern.compile("[A-Za-z_][A-Za-z0-9_]*");
 	private static final Set<String> KEYWORDS = Set.of("sequence", "for", "repeat", "times", "var", "after", "import", "true", "false");
@@ -17,13 +17,13 @@ final class SequenceNames {
 	private SequenceNames() {
 	}
 
-	static Set<String> taken(Sequence sequence) {
+	public static Set<String> taken(Sequence sequence) {
 		return Stream.concat(sequence.getVariables().stream(), sequence.getActions().stream()).map(NamedElement::getName)
 				.collect(Collectors.toSet());
 	}
 
 	/** Why a name cannot be used, or null if it can. */
-	static String problemWith(String name, Sequence sequence) {
+	public static String problemWith(String name, Sequence sequence) {
 		if (!IDENTIFIER.matcher(name).matches()) {
 			return "A name starts with a letter or '_' and has only letters, digits and '_'.";
 		}
@@ -37,7 +37,7 @@ final class SequenceNames {
 	}
 
 	/** {@code moveTo1}, {@code moveTo2}, ...: the first free name made from a definition's name. */
-	static String fresh(String definition, Sequence sequence) {
+	public static String fresh(String definition, Sequence sequence) {
 		String base = Character.toLowerCase(definition.charAt(0)) + definition.substring(1);
 		Set<String> taken = taken(sequence);
 		for (int n = 1;; n++) {
