@@ -27,7 +27,8 @@ import org.w3c.dom.NamedNodeMap;
  * outside Sirius, which Sirius itself only finds out when someone opens a diagram:
  * <ul>
  * <li>every element and attribute is a feature of its Sirius class ({@link SiriusVocabulary}),
- * contained classes fit, enumeration values and system colours exist, required features are set;</li>
+ * contained classes fit, enumeration values and system colours exist, required features are set;
+ * a region container ({@code HorizontalStack}, {@code VerticalStack}) holds no nodes;</li>
  * <li>type names ({@code domainClass}, {@code typeName}, AQL type literals) name classes of the meta-model;</li>
  * <li>feature names ({@code SetValue}/{@code Unset.featureName}, {@code CreateInstance.referenceName}
  * and the navigations in AQL expressions) exist in the meta-model, on the class itself where the
@@ -124,6 +125,7 @@ final class VsmChecker {
 				checkClassName(element, "domainClass");
 				checkClassName(element, "typeName");
 				checkOperationFeatures(element);
+				checkRegionContainer(element);
 				NamedNodeMap attributes = element.getAttributes();
 				for (int i = 0; i < attributes.getLength(); i++) {
 					Attr attribute = (Attr) attributes.item(i);
@@ -223,6 +225,16 @@ final class VsmChecker {
 			} else if (href.startsWith("environment:") && !(href.startsWith(SYSTEM_COLOR) && href.endsWith("']")
 					&& sirius.isSystemColor(href.substring(SYSTEM_COLOR.length(), href.length() - 2)))) {
 				problem(child, "href", href, "names no system colour of Sirius");
+			}
+		}
+
+		/** Sirius draws a stack's sub-containers as its regions and has no place for nodes directly inside it. */
+		private void checkRegionContainer(Element element) {
+			String presentation = element.getAttribute("childrenPresentation");
+			if ((presentation.equals("HorizontalStack") || presentation.equals("VerticalStack"))
+					&& !VsmXml.children(element, "subNodeMappings").isEmpty()) {
+				problem(element, "childrenPresentation", presentation, "a region container holds regions (sub-containers) only, not "
+						+ VsmXml.describe(VsmXml.children(element, "subNodeMappings").get(0)));
 			}
 		}
 

@@ -94,6 +94,17 @@ class VsmCheckerTest {
 				Specification.check(text).problems());
 	}
 
+	/** The variables' list moved into the stack of lanes: Sirius could not draw it there. */
+	@Test
+	void aNodeDirectlyInsideARegionContainerIsReported() throws IOException {
+		String text = Specification.text();
+		String variables = text.substring(text.indexOf("<subNodeMappings name=\"Variable\""), text.indexOf("</subNodeMappings>",
+				text.indexOf("<subNodeMappings name=\"Variable\"")) + "</subNodeMappings>".length());
+		String moved = broken("</subContainerMappings>", "</subContainerMappings>" + variables.replace("name=\"Variable\"", "name=\"LaneVariable\""));
+		assertEquals(List.of("containerMappings 'Sequence', childrenPresentation \"VerticalStack\": a region container holds regions"
+				+ " (sub-containers) only, not subNodeMappings 'LaneVariable'"), Specification.check(moved).problems());
+	}
+
 	@Test
 	void anIndexPastTheEndIsReported() throws IOException {
 		assertReported("@toolSections.0/@ownedTools[name='DeleteDependency']", "@toolSections.1/@ownedTools[name='DeleteDependency']",
