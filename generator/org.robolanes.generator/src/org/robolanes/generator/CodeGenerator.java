@@ -41,7 +41,7 @@ public final class CodeGenerator {
 
 	private void run(Sequence sequence, Target target, OutputPlan plan) throws GenerationException {
 		StagingTemplateFactory templates = new StagingTemplateFactory(plan);
-		EgxModule module = new EgxModule(templates);
+		EgxModule module = new EgxModule(new CachingOperationContributorRegistry.EgxContext(templates));
 		File entry = target.entryFile().toFile();
 		try {
 			templates.setTemplateRoot(target.folder().toAbsolutePath().normalize().toString());

@@ -57,7 +57,7 @@ final class GenerateCommand {
 		for (PlannedFile file : result.files()) {
 			out.printf("%-28s %s%n", file.change().describe(result.dryRun()), result.folder().resolve(file.path()));
 		}
-		out.println((result.dryRun() ? "Dry run: would generate " : "Generated ") + result.files().size() + " files for target "
+		out.println((result.dryRun() ? "Dry run: would generate " : "Generated ") + result.files().size() + (result.files().size() == 1 ? " file" : " files") + " for target "
 				+ target.name() + " in " + result.folder() + "." + (target.check().isEmpty() || result.dryRun() ? ""
 						: " Check them with: cd " + result.folder() + " && " + target.checkFor(result.sequenceName())));
 	}

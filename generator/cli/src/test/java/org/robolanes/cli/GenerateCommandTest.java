@@ -96,6 +96,27 @@ class GenerateCommandTest {
 		assertTrue(regenerated.contains("GraspCup has 4 actions."), "outside the region the template wins: " + regenerated);
 	}
 
+	/** The generator remembers which method answers an operation call; a value of another class must still get its own. */
+	@Test
+	void everyOperationCallReachesTheMethodOfItsOwnValuesClass() throws IOException {
+		CommandLine result = CommandLine.run("generate", "examples/figure1/figure1.lanes", "--target", UNDER_TEST + "operation-dispatch", "-o", out.toString());
+		assertEquals(Main.OK, result.exitCode(), result.err());
+		String round = """
+				1
+				two
+				3.5
+				true
+				org.robolanes.impl.ActionImpl
+				[org.robolanes.impl.ActionImpl
+				A A 0 "A"
+				B B 0 "B"
+				C C 0 "C"
+				D D 2 "D"
+				E E 3 "E"
+				""";
+		assertEquals((round + round).strip(), Files.readString(out.resolve("dispatch.txt")).strip());
+	}
+
 	@Test
 	void templateErrorsNameTheTemplateLineAndColumnAndNothingIsWritten() {
 		assertTemplateError("egx-syntax-error", UNDER_TEST + "egx-syntax-error/main.egx:3:11: no viable alternative at input 'page.egl'");
