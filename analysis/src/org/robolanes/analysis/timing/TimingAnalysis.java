@@ -6,6 +6,7 @@ import java.util.List;
 import org.robolanes.Action;
 import org.robolanes.Sequence;
 import org.robolanes.analysis.ConcurrencyAnalysis;
+import org.robolanes.analysis.ConcurrencyReport;
 
 /**
  * How long a sequence takes, before it runs: the nominal schedule (every action at the middle of
@@ -51,6 +52,11 @@ public final class TimingAnalysis {
 	 * @throws IllegalArgumentException for a sequence that cannot run (a cycle, an unresolved action)
 	 */
 	public static Result analyse(Sequence sequence, int iterations, int runs, long seed) {
+		return analyse(sequence, new ConcurrencyAnalysis().analyse(sequence), iterations, runs, seed);
+	}
+
+	/** The same, reusing the sequence's concurrency report (which tells the resource orders the bounds must allow for). */
+	public static Result analyse(Sequence sequence, ConcurrencyReport concurrency, int iterations, int runs, long seed) {
 		Timeline timeline = new Timeline(sequence);
 		TimeRange[] ranges = new TimeRange[timeline.size()];
 		double[] nominal = new double[timeline.size()];
@@ -59,7 +65,7 @@ public final class TimingAnalysis {
 			nominal[i] = (ranges[i].minimum() + ranges[i].maximum()) / 2;
 		}
 		Schedule schedule = timeline.run(nominal);
-		MakespanBounds bounds = MakespanBounds.of(timeline, ranges, new ConcurrencyAnalysis().analyse(sequence).unorderedOnResource());
+		MakespanBounds bounds = MakespanBounds.of(timeline, ranges, concurrency.unorderedOnResource());
 		MonteCarlo monteCarlo = runs > 0 ? MonteCarlo.of(timeline, ranges, iterations, runs, seed) : null;
 		return new Result(timeline, ranges, iterations, schedule, bounds, ParallelisationHints.of(schedule.criticalPath()), monteCarlo);
 	}

@@ -19,6 +19,7 @@ import org.robolanes.Action;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
+import org.robolanes.analysis.ConcurrencyReport;
 import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
 import org.robolanes.analysis.timing.Schedule;
@@ -56,10 +57,11 @@ public class LanesGModelFactory implements GModelFactory {
 		GGraph graph = new GGraphBuilder().id("lanes").build();
 		state.clearIndex();
 		if (sequence != null) {
-			TimingAnalysis.Result timing = timing(sequence);
+			ConcurrencyReport concurrency = new ConcurrencyAnalysis().analyse(sequence);
+			TimingAnalysis.Result timing = timing(sequence, concurrency);
 			graph.getChildren().add(variablesPanel(sequence, timing));
 			LaneLayout.Result layout = layout(sequence);
-			Set<Action> inConflict = new ConcurrencyAnalysis().analyse(sequence).actionsInConflict();
+			Set<Action> inConflict = concurrency.actionsInConflict();
 			CriticalPath critical = CriticalPath.of(timing);
 			for (Lane lane : layout.lanes()) {
 				graph.getChildren().add(lane(lane, layout.actions(), inConflict, critical));
@@ -74,9 +76,9 @@ public class LanesGModelFactory implements GModelFactory {
 	}
 
 	/** The timing of a sequence that can run; none while it has a cycle or an unresolved action. */
-	private static TimingAnalysis.Result timing(Sequence sequence) {
+	private static TimingAnalysis.Result timing(Sequence sequence, ConcurrencyReport concurrency) {
 		try {
-			return TimingAnalysis.analyse(sequence, 1, 0, 1);
+			return TimingAnalysis.analyse(sequence, concurrency, 1, 0, 1);
 		} catch (IllegalArgumentException cannotRun) {
 			return null;
 		}
