@@ -31,10 +31,18 @@ public final class Labels {
 	/** {@code MoveTo(target = cup) -> arrived}: the definition's name, the arguments, the result. */
 	public static String call(Action action) {
 		ActionDefinition definition = action.getDefinition();
-		String name = definition == null || definition.eIsProxy() ? "?" : definition.getName();
+		return (definition == null || definition.eIsProxy() ? "?" : definition.getName()) + argumentsAndResult(action);
+	}
+
+	/** {@code Base.MoveTo(target = cup) -> arrived}: the call as the sequence writes it. */
+	public static String qualifiedCall(Action action) {
+		return qualifiedDefinition(action) + argumentsAndResult(action);
+	}
+
+	private static String argumentsAndResult(Action action) {
 		String arguments = action.getArguments().stream().map(Labels::argument).collect(Collectors.joining(", "));
 		Variable result = action.getResult();
-		return name + "(" + arguments + ")" + (result == null ? "" : " -> " + nameOf(result));
+		return "(" + arguments + ")" + (result == null ? "" : " -> " + nameOf(result));
 	}
 
 	/** {@code Base.MoveTo}, or {@code ?} when the definition does not resolve. */
@@ -48,10 +56,14 @@ public final class Labels {
 
 	/** {@code MoveTo(target: Vector3): bool}: what a resource offers, as its palette and empty lanes show it. */
 	public static String signature(ActionDefinition definition) {
+		return definition.getName() + parametersAndResult(definition);
+	}
+
+	/** {@code (target: Vector3): bool}: the signature without the action's name. */
+	public static String parametersAndResult(ActionDefinition definition) {
 		String parameters = definition.getParameters().stream().map(p -> p.getName() + ": " + Types.nameOf(p.getType()))
 				.collect(Collectors.joining(", "));
-		return definition.getName() + "(" + parameters + ")"
-				+ (definition.getReturnType() == null ? "" : ": " + Types.nameOf(definition.getReturnType()));
+		return "(" + parameters + ")" + (definition.getReturnType() == null ? "" : ": " + Types.nameOf(definition.getReturnType()));
 	}
 
 	/** {@code 2 s}, {@code 0.5 .. 3 s}: a duration as both languages write it. */

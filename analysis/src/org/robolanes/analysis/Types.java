@@ -46,7 +46,14 @@ public final class Types {
 
 	/** The type a value is expected to have where it stands, or {@code null} if that is unknown. */
 	public static DataType expectedTypeOf(Expression expression) {
-		EObject container = expression.eContainer();
+		return expectedTypeIn(expression.eContainer());
+	}
+
+	/**
+	 * The type a value written into {@code container} (an argument, a variable's initial value, a
+	 * field value) is expected to have, or {@code null} if that is unknown.
+	 */
+	public static DataType expectedTypeIn(EObject container) {
 		if (container instanceof Argument argument) {
 			return argument.getParameter() == null || argument.getParameter().eIsProxy() ? null
 					: resolved(argument.getParameter().getType());
@@ -110,9 +117,9 @@ public final class Types {
 		return type instanceof PrimitiveType primitive && primitive.getKind() == kind;
 	}
 
-	/** A type's name as users write it. */
+	/** A type's name as users write it; {@code ?} when it is missing or does not resolve. */
 	public static String nameOf(DataType type) {
-		return type == null ? "?" : type.getName();
+		return type == null || type.eIsProxy() ? "?" : type.getName();
 	}
 
 	/** How a value reads in a message: {@code variable 'cup' of type Vector3}, {@code float literal 1.5}. */

@@ -1,5 +1,7 @@
 package org.robolanes.lanes;
 
+import org.eclipse.xtext.resource.IResourceServiceProvider;
+import org.robolanes.lanes.scoping.LanesGlobalScopeProvider;
 import org.robolanes.robotclass.RobotClassStandaloneSetup;
 
 import com.google.inject.Injector;
@@ -13,7 +15,11 @@ public class LanesStandaloneSetup extends LanesStandaloneSetupGenerated {
 
 	@Override
 	public Injector createInjectorAndDoEMFRegistration() {
-		RobotClassStandaloneSetup.doSetup();
+		// A robot-class language registered before stays: the language server registers its IDE setup,
+		// and replacing that with this plain one would leave robot-class files without IDE services.
+		if (!IResourceServiceProvider.Registry.INSTANCE.getExtensionToFactoryMap().containsKey(LanesGlobalScopeProvider.ROBOT_CLASS_EXTENSION)) {
+			RobotClassStandaloneSetup.doSetup();
+		}
 		return super.createInjectorAndDoEMFRegistration();
 	}
 }

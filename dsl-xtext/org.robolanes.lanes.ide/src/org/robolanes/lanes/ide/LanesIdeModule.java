@@ -1,15 +1,30 @@
 package org.robolanes.lanes.ide;
 
+import org.eclipse.xtext.ide.editor.contentassist.IdeContentProposalProvider;
+import org.eclipse.xtext.ide.editor.syntaxcoloring.ISemanticHighlightingCalculator;
 import org.eclipse.xtext.ide.serializer.hooks.IReferenceUpdater;
 import org.eclipse.xtext.ide.serializer.impl.PartialSerializer;
 import org.eclipse.xtext.ide.serializer.impl.RegionDiffFormatter;
+import org.eclipse.xtext.ide.server.hover.IHoverService;
+import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolDetailsProvider;
+import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolKindProvider;
+import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolNameProvider;
+import org.robolanes.lanes.ide.contentassist.LanesContentProposalProvider;
+import org.robolanes.lanes.ide.hover.LanesHoverService;
 import org.robolanes.lanes.ide.serializer.GroupAwarePartialSerializer;
 import org.robolanes.lanes.ide.serializer.IndentingRegionDiffFormatter;
 import org.robolanes.lanes.ide.serializer.RemovalTolerantReferenceUpdater;
+import org.robolanes.lanes.ide.symbols.LanesSymbolDetails;
+import org.robolanes.lanes.ide.symbols.LanesSymbolKinds;
+import org.robolanes.robotclass.ide.highlighting.NameHighlighting;
+import org.robolanes.robotclass.ide.symbols.DeclaredNames;
 
 /**
  * IDE services of the sequence language. The serializer bindings make model edits (the lane
  * diagram's) come back as small, well-indented text changes that leave the rest of the file alone.
+ * The others serve the language server and the Eclipse editors alike: completion that knows resources
+ * and types, colouring by what a name stands for, hovers that show declarations, an outline of
+ * variables and actions.
  */
 public class LanesIdeModule extends AbstractLanesIdeModule {
 
@@ -23,5 +38,29 @@ public class LanesIdeModule extends AbstractLanesIdeModule {
 
 	public Class<? extends RegionDiffFormatter> bindRegionDiffFormatter() {
 		return IndentingRegionDiffFormatter.class;
+	}
+
+	public Class<? extends IdeContentProposalProvider> bindIdeContentProposalProvider() {
+		return LanesContentProposalProvider.class;
+	}
+
+	public Class<? extends ISemanticHighlightingCalculator> bindISemanticHighlightingCalculator() {
+		return NameHighlighting.class;
+	}
+
+	public Class<? extends IHoverService> bindIHoverService() {
+		return LanesHoverService.class;
+	}
+
+	public Class<? extends DocumentSymbolNameProvider> bindDocumentSymbolNameProvider() {
+		return DeclaredNames.class;
+	}
+
+	public Class<? extends DocumentSymbolKindProvider> bindDocumentSymbolKindProvider() {
+		return LanesSymbolKinds.class;
+	}
+
+	public Class<? extends DocumentSymbolDetailsProvider> bindDocumentSymbolDetailsProvider() {
+		return LanesSymbolDetails.class;
 	}
 }

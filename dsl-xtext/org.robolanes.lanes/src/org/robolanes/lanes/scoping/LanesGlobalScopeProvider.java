@@ -46,8 +46,10 @@ public class LanesGlobalScopeProvider extends ImportUriGlobalScopeProvider {
 			File[] files = new File(folder.toFileString()).listFiles((dir, name) -> name.endsWith("." + ROBOT_CLASS_EXTENSION));
 			if (files != null) {
 				for (File file : files) {
+					// Named after the resource's own URI, so that a file the index holds (a language server
+					// writes file:///, the command line file:/) is not loaded a second time from disk.
 					if (file.isFile()) {
-						siblings.add(URI.createFileURI(file.getAbsolutePath()));
+						siblings.add(folder.appendSegment(URI.encodeSegment(file.getName(), false)));
 					}
 				}
 			}

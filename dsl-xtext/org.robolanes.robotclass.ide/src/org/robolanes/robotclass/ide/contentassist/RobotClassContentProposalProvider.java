@@ -1,0 +1,29 @@
+package org.robolanes.robotclass.ide.contentassist;
+
+import org.eclipse.xtext.Assignment;
+import org.eclipse.xtext.CrossReference;
+import org.eclipse.xtext.Keyword;
+import org.eclipse.xtext.ide.editor.contentassist.ContentAssistContext;
+import org.eclipse.xtext.ide.editor.contentassist.IIdeContentProposalAcceptor;
+import org.eclipse.xtext.ide.editor.contentassist.IdeContentProposalProvider;
+
+/**
+ * Completion in robot classes: Xtext's proposals of keywords and names in scope (types, resources,
+ * actions), with keywords only when they are words: punctuation is quicker typed than picked from a
+ * list. Nor does it offer Xtext's placeholders for a new name or a string (the word {@code name},
+ * {@code "value"}): they would only be typed over. The sequence language's completion builds on this.
+ */
+public class RobotClassContentProposalProvider extends IdeContentProposalProvider {
+
+	@Override
+	protected void _createProposals(Assignment assignment, ContentAssistContext context, IIdeContentProposalAcceptor acceptor) {
+		if (assignment.getTerminal() instanceof CrossReference) {
+			super._createProposals(assignment, context, acceptor);
+		}
+	}
+
+	@Override
+	protected boolean filterKeyword(Keyword keyword, ContentAssistContext context) {
+		return Character.isLetter(keyword.getValue().charAt(0));
+	}
+}

@@ -1,0 +1,28 @@
+package org.robolanes.robotclass.ide.symbols;
+
+import static org.robolanes.RobolanesPackage.Literals.ACTION_DEFINITION;
+import static org.robolanes.RobolanesPackage.Literals.FIELD;
+import static org.robolanes.RobolanesPackage.Literals.RESOURCE_COMPONENT;
+import static org.robolanes.RobolanesPackage.Literals.ROBOT_CLASS;
+import static org.robolanes.RobolanesPackage.Literals.STRUCT_TYPE;
+
+import java.util.Map;
+
+import org.eclipse.emf.ecore.EClass;
+import org.eclipse.lsp4j.SymbolKind;
+import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolKindProvider;
+
+/**
+ * The outline's icons for a robot class. A resource is an interface: the generated programs have one
+ * adapter interface per resource, with a method per action.
+ */
+public class RobotClassSymbolKinds extends DocumentSymbolKindProvider {
+
+	private static final Map<EClass, SymbolKind> KINDS = Map.of(ROBOT_CLASS, SymbolKind.Class, STRUCT_TYPE, SymbolKind.Struct,
+			FIELD, SymbolKind.Field, RESOURCE_COMPONENT, SymbolKind.Interface, ACTION_DEFINITION, SymbolKind.Method);
+
+	@Override
+	protected SymbolKind getSymbolKind(EClass type) {
+		return KINDS.getOrDefault(type, super.getSymbolKind(type));
+	}
+}
