@@ -1,5 +1,6 @@
 package org.robolanes.cli;
 
+import java.io.InputStream;
 import java.io.PrintStream;
 import java.util.Arrays;
 import java.util.List;
@@ -36,20 +37,25 @@ public final class Main {
 			      and with --runs a Monte Carlo distribution of the makespan.
 			  targets [--target-path DIR]...
 			      List the built-in targets and those in the target path (also $ROBOLANES_TARGET_PATH).
+			  lsp [--stdio]
+			      Serve both languages to an editor: the Language Server Protocol on standard input
+			      and output (diagnostics, completion, hover, definitions, symbols, formatting, colouring).
 
 			Exit codes: 0 no errors, 1 errors in the models, 2 usage or I/O problem.
 			""";
 
+	private final InputStream in;
 	private final PrintStream out;
 	private final PrintStream err;
 
-	Main(PrintStream out, PrintStream err) {
+	Main(InputStream in, PrintStream out, PrintStream err) {
+		this.in = in;
 		this.out = out;
 		this.err = err;
 	}
 
 	public static void main(String[] args) {
-		System.exit(new Main(System.out, System.err).run(args));
+		System.exit(new Main(System.in, System.out, System.err).run(args));
 	}
 
 	int run(String... args) {
@@ -66,6 +72,7 @@ public final class Main {
 				case "render" -> new RenderCommand(out).run(arguments);
 				case "simulate" -> new SimulateCommand(out, err).run(arguments);
 				case "studio" -> new StudioCommand(out).run(arguments);
+				case "lsp" -> new LspCommand(in, out, err).run(arguments);
 				default -> throw new UsageException("Unknown command '" + args[0] + "'. Run 'robolanes --help' for the commands.");
 			};
 		} catch (UsageException problem) {
