@@ -14,10 +14,10 @@ import org.robolanes.lanes.ide.hover.LanesHoverService;
 import org.robolanes.lanes.ide.serializer.GroupAwarePartialSerializer;
 import org.robolanes.lanes.ide.serializer.IndentingRegionDiffFormatter;
 import org.robolanes.lanes.ide.serializer.RemovalTolerantReferenceUpdater;
-import org.robolanes.lanes.ide.symbols.LanesSymbolDetails;
-import org.robolanes.lanes.ide.symbols.LanesSymbolKinds;
 import org.robolanes.robotclass.ide.highlighting.NameHighlighting;
 import org.robolanes.robotclass.ide.symbols.DeclaredNames;
+import org.robolanes.robotclass.ide.symbols.SymbolDetails;
+import org.robolanes.robotclass.ide.symbols.SymbolKinds;
 
 /**
  * IDE services of the sequence language. The serializer bindings make model edits (the lane
@@ -57,10 +57,10 @@ public class LanesIdeModule extends AbstractLanesIdeModule {
 	}
 
 	public Class<? extends DocumentSymbolKindProvider> bindDocumentSymbolKindProvider() {
-		return LanesSymbolKinds.class;
+		return SymbolKinds.class;
 	}
 
 	public Class<? extends DocumentSymbolDetailsProvider> bindDocumentSymbolDetailsProvider() {
-		return LanesSymbolDetails.class;
+		return SymbolDetails.class;
 	}
 }

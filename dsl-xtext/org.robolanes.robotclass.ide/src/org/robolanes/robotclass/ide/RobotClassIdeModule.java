@@ -10,8 +10,8 @@ import org.robolanes.robotclass.ide.contentassist.RobotClassContentProposalProvi
 import org.robolanes.robotclass.ide.highlighting.NameHighlighting;
 import org.robolanes.robotclass.ide.hover.RobotClassHoverService;
 import org.robolanes.robotclass.ide.symbols.DeclaredNames;
-import org.robolanes.robotclass.ide.symbols.RobotClassSymbolDetails;
-import org.robolanes.robotclass.ide.symbols.RobotClassSymbolKinds;
+import org.robolanes.robotclass.ide.symbols.SymbolDetails;
+import org.robolanes.robotclass.ide.symbols.SymbolKinds;
 
 /**
  * IDE services of the robot-class language, for the language server and the Eclipse editors alike:
@@ -37,10 +37,10 @@ public class RobotClassIdeModule extends AbstractRobotClassIdeModule {
 	}
 
 	public Class<? extends DocumentSymbolKindProvider> bindDocumentSymbolKindProvider() {
-		return RobotClassSymbolKinds.class;
+		return SymbolKinds.class;
 	}
 
 	public Class<? extends DocumentSymbolDetailsProvider> bindDocumentSymbolDetailsProvider() {
-		return RobotClassSymbolDetails.class;
+		return SymbolDetails.class;
 	}
 }
