@@ -4,6 +4,7 @@ import static org.robolanes.RobolanesPackage.Literals.ACTION__AFTER;
 import static org.robolanes.RobolanesPackage.Literals.ACTION__DEFINITION;
 import static org.robolanes.RobolanesPackage.Literals.ACTION__RESULT;
 import static org.robolanes.RobolanesPackage.Literals.ARGUMENT__PARAMETER;
+import static org.robolanes.RobolanesPackage.Literals.FIELD_ACCESS__FIELD;
 import static org.robolanes.RobolanesPackage.Literals.VARIABLE_REFERENCE__VARIABLE;
 
 import java.util.HashSet;
@@ -32,6 +33,7 @@ import org.robolanes.ResourceComponent;
 import org.robolanes.RobotClass;
 import org.robolanes.Sequence;
 import org.robolanes.StructType;
+import org.robolanes.TypedElement;
 import org.robolanes.Variable;
 import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.Types;
@@ -43,8 +45,8 @@ import com.google.inject.Inject;
 /**
  * Completion in sequences beyond "every name in scope". An action is chosen one segment at a time, as
  * it is written: first its resource ({@code Base}), then after the dot that resource's actions, each
- * with its signature. A value is offered only the variables whose type fits there (or that have a
- * field that does, for {@code pose.x}); an initial value, being a constant, none. A result binding is
+ * with its signature. A value is offered only the variables and then fields whose type fits there (or
+ * that have a field that does, for {@code pose.x}); an initial value, being a constant, none. A result binding is
  * offered the variables that can hold the action's result, an argument the parameters not yet bound,
  * a value {@code true} and {@code false} only where a bool fits.
  */
@@ -67,10 +69,10 @@ public class LanesContentProposalProvider extends RobotClassContentProposalProvi
 	protected Predicate<IEObjectDescription> getCrossrefFilter(CrossReference crossReference, ContentAssistContext context) {
 		EReference reference = referenceOf(crossReference);
 		EObject model = context.getCurrentModel();
-		if (reference == VARIABLE_REFERENCE__VARIABLE) {
+		if (reference == VARIABLE_REFERENCE__VARIABLE || reference == FIELD_ACCESS__FIELD) {
 			EObject place = valuePlaceOf(model);
-			return candidate -> !(place instanceof Variable) && candidate.getEObjectOrProxy() instanceof Variable variable
-					&& reaches(Types.expectedTypeIn(place), variable.getType(), new HashSet<>());
+			return candidate -> !(place instanceof Variable) && candidate.getEObjectOrProxy() instanceof TypedElement typed
+					&& reaches(Types.expectedTypeIn(place), typed.getType(), new HashSet<>());
 		}
 		Action action = EcoreUtil2.getContainerOfType(model, Action.class);
 		if (reference == ACTION__RESULT && action != null) {

@@ -68,8 +68,10 @@ class LspFeaturesTest {
 	}
 
 	@Test
-	void aValueIsOfferedTheVariablesOfTheParametersType() throws Exception {
+	void aValueIsOfferedTheVariablesAndFieldsOfItsType() throws Exception {
 		assertEquals(List.of("cup (Variable)", "down (Variable)"), completions("    a: Base.MoveTo(target = |)"));
+		assertEquals(List.of("x (Field)", "y (Field)", "z (Field)"), completions("    a: Base.MoveTo(target = { x: cup.| })"));
+		assertEquals(List.of(), completions("    a: Base.MoveTo(target = cup.|)"));
 		// An initial value is a constant: no variables, and of the literals those of its type.
 		assertEquals(List.of("false", "true"), completions(workspace.resolve("service-robot/scratch.lanes"),
 				Files.readString(grasp).replace("    var status", "    var flag: bool = |\n    var status")));
