@@ -27,6 +27,8 @@ import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
 
 /**
  * What an editor connected to {@code robolanes lsp} shows on the shipped service-robot example:
@@ -167,6 +169,18 @@ class LspFeaturesTest {
 				"8:5 function+declaration", "8:15 interface", "8:20 method", "8:27 parameter", "8:36 variable", "8:44 variable",
 				"10:87 keyword", "10:93 function")), String.join("\n", tokens));
 		assertTrue(!tokens.contains("3:30 number"), "1.2 is one number");
+	}
+
+	@ParameterizedTest
+	@MethodSource("org.robolanes.cli.LspDiagnosticsTest#examples")
+	void everyExampleIsColouredAndOutlinedEvenWhenBroken(String example) throws Exception {
+		Path file = workspace.resolve(example);
+		editor.openAndAwaitDiagnostics(file);
+		List<String> tokens = colouring(file, Files.readString(file));
+		assertTrue(tokens.get(0).matches("1:1 (comment|keyword)"), tokens.toString());
+		assertTrue(outline(file).get(0).matches("(Module|Class) \\w+.*"), outline(file).toString());
+		assertTrue(!editor.err().contains("ERROR"), editor.err());
+		editor.close(file);
 	}
 
 	/** The completions where {@code |} stands in a line added to a copy of the grasp sequence. */
