@@ -9,13 +9,17 @@ import org.robolanes.Repeat;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.Labels;
+import org.robolanes.analysis.timing.ActionDurations;
 import org.robolanes.robotclass.ide.hover.RobotClassHoverService;
 
 /**
- * Hovers in sequences: a variable with its type and initial value, an action with its call and the
- * signature of what it calls, and everything of the robot class a sequence names.
+ * Hovers in sequences: a variable with its type and initial value, an action with its call, its
+ * duration and the signature of what it calls, and everything of the robot class a sequence names.
  */
 public class LanesHoverService extends RobotClassHoverService {
+
+	private static final String DEFAULT_DURATION = "\n// no duration declared: timing assumes " + Labels.decimal(ActionDurations.DEFAULT_SECONDS)
+			+ " s";
 
 	@Override
 	protected String declaration(EObject element) {
@@ -23,7 +27,8 @@ public class LanesHoverService extends RobotClassHoverService {
 			return "var " + Labels.variable(variable);
 		}
 		if (element instanceof Action action) {
-			return action.getName() + ": " + Labels.qualifiedCall(action) + after(action) + calls(action.getDefinition());
+			return action.getName() + ": " + Labels.qualifiedCall(action) + durationClause(action.getDuration()) + after(action)
+					+ calls(action.getDefinition()) + (ActionDurations.declared(action) == null ? DEFAULT_DURATION : "");
 		}
 		if (element instanceof Sequence sequence) {
 			return "sequence " + sequence.getName() + " for " + (sequence.getRobotClass() == null || sequence.getRobotClass().eIsProxy()
@@ -38,7 +43,8 @@ public class LanesHoverService extends RobotClassHoverService {
 	}
 
 	private static String calls(ActionDefinition definition) {
-		return definition == null || definition.eIsProxy() ? "" : "\n// calls " + qualifiedSignature(definition);
+		return definition == null || definition.eIsProxy() ? ""
+				: "\n// calls " + qualifiedSignature(definition) + durationClause(definition.getDuration());
 	}
 
 	private static String repeat(Repeat repeat) {

@@ -3,7 +3,10 @@ package org.robolanes.robotclass.ide.highlighting;
 import java.util.Map;
 
 import org.eclipse.emf.ecore.EClass;
+import org.eclipse.emf.ecore.EClassifier;
+import org.eclipse.emf.ecore.EEnum;
 import org.eclipse.emf.ecore.EObject;
+import org.eclipse.emf.ecore.EcorePackage;
 import org.eclipse.lsp4j.SemanticTokenModifiers;
 import org.eclipse.lsp4j.SemanticTokenTypes;
 import org.eclipse.xtext.AbstractRule;
@@ -18,19 +21,17 @@ import org.eclipse.xtext.ide.editor.syntaxcoloring.IHighlightedPositionAcceptor;
 import org.eclipse.xtext.ide.editor.syntaxcoloring.ISemanticHighlightingCalculator;
 import org.eclipse.xtext.nodemodel.ILeafNode;
 import org.eclipse.xtext.nodemodel.INode;
-import org.eclipse.xtext.nodemodel.util.NodeModelUtils;
 import org.eclipse.xtext.resource.EObjectAtOffsetHelper;
 import org.eclipse.xtext.resource.XtextResource;
 import org.eclipse.xtext.util.CancelIndicator;
-import org.robolanes.FloatLiteral;
-import org.robolanes.IntLiteral;
 import org.robolanes.RobolanesPackage;
 
 import com.google.inject.Inject;
 
 /**
- * Colours a RoboLanes file word by word: keywords, comments, strings and numbers, and every name,
- * declared or referenced, by what it stands for (a resource, an action, a type, a variable ...).
+ * Colours a RoboLanes file word by word: keywords, comments, strings, numbers and time units, and
+ * every name, declared or referenced, by what it stands for (a resource, an action, a type, a
+ * variable ...).
  * The style ids are LSP's semantic token types ({@code keyword}, {@code interface}, {@code method},
  * {@code variable} ...), and a name where it is declared also carries the {@code declaration}
  * modifier: the language server sends them as they are, so an editor without a grammar of its own
@@ -80,11 +81,11 @@ public class NameHighlighting implements ISemanticHighlightingCalculator {
 			}
 		} else if (GrammarUtil.containingAssignment(grammarElement) instanceof Assignment assignment && "name".equals(assignment.getFeature())) {
 			add(acceptor, leaf, styleOf(leaf.getSemanticElement()), SemanticTokenModifiers.Declaration);
-		} else if (leaf.getSemanticElement() instanceof IntLiteral || leaf.getSemanticElement() instanceof FloatLiteral) {
+		} else if (valueStyleOf(valueNodeOf(leaf)) != null) {
 			// -1.5 is three tokens of the grammar, but one number: coloured once, from its first token.
-			INode number = NodeModelUtils.findActualNodeFor(leaf.getSemanticElement());
-			if (number != null && number.getOffset() == leaf.getOffset()) {
-				acceptor.addPosition(number.getOffset(), number.getLength(), SemanticTokenTypes.Number);
+			INode value = valueNodeOf(leaf);
+			if (value.getOffset() == leaf.getOffset()) {
+				acceptor.addPosition(value.getOffset(), value.getLength(), valueStyleOf(value));
 			}
 		} else if (grammarElement instanceof Keyword && !punctuation) {
 			add(acceptor, leaf, SemanticTokenTypes.Keyword);
@@ -118,6 +119,29 @@ public class NameHighlighting implements ISemanticHighlightingCalculator {
 		}
 	}
 
+	/** The node of the whole value a leaf is part of: the call of a data type rule ({@code -1.5}), or the leaf itself. */
+	private static INode valueNodeOf(ILeafNode leaf) {
+		INode node = leaf;
+		while (node.getParent() != null && node.getGrammarElement() != null && isInDatatypeRule(node.getGrammarElement())) {
+			node = node.getParent();
+		}
+		return node;
+	}
+
+	/** A number ({@code 3}, {@code -1.5}, a duration's {@code 0.5}) or a time unit ({@code ms}); else {@code null}. */
+	private static String valueStyleOf(INode value) {
+		AbstractRule rule = value.getGrammarElement() instanceof RuleCall call ? call.getRule() : null;
+		EClassifier type = rule == null || rule.getType() == null ? null : rule.getType().getClassifier();
+		if (type == EcorePackage.Literals.EINT || type == EcorePackage.Literals.EDOUBLE) {
+			return SemanticTokenTypes.Number;
+		}
+		return type instanceof EEnum ? SemanticTokenTypes.EnumMember : null;
+	}
+
+	private static boolean isInDatatypeRule(EObject grammarElement) {
+		return GrammarUtil.isDatatypeRule(EcoreUtil2.getContainerOfType(grammarElement, AbstractRule.class));
+	}
+
 	private static String styleOf(EObject element) {
 		return element == null ? null : STYLES.get(element.eClass());
 	}
@@ -128,7 +152,7 @@ public class NameHighlighting implements ISemanticHighlightingCalculator {
 			if (node.getGrammarElement() instanceof CrossReference) {
 				return node;
 			}
-			if (!GrammarUtil.isDatatypeRule(EcoreUtil2.getContainerOfType(node.getGrammarElement(), AbstractRule.class))) {
+			if (!isInDatatypeRule(node.getGrammarElement())) {
 				return null;
 			}
 		}

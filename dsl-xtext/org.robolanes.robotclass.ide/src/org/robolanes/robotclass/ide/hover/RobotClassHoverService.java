@@ -7,6 +7,7 @@ import org.eclipse.emf.ecore.EObject;
 import org.eclipse.xtext.ide.server.hover.HoverService;
 import org.robolanes.ActionDefinition;
 import org.robolanes.DataType;
+import org.robolanes.Duration;
 import org.robolanes.Field;
 import org.robolanes.Parameter;
 import org.robolanes.PrimitiveType;
@@ -19,8 +20,8 @@ import org.robolanes.analysis.Types;
 
 /**
  * A hover shows what a name stands for as its declaration reads, in a code block: an action's
- * signature {@code Base.MoveTo(target: Vector3): bool}, a parameter's or field's type, a struct's
- * fields; a {@code //} line says where it belongs. The element's documentation comment, if it has
+ * signature and duration {@code Base.MoveTo(target: Vector3): bool duration 2 .. 6 s}, a parameter's
+ * or field's type, a struct's fields; a {@code //} line says where it belongs. The element's documentation comment, if it has
  * one, follows (Xtext's default hover shows only that).
  */
 public class RobotClassHoverService extends HoverService {
@@ -38,7 +39,7 @@ public class RobotClassHoverService extends HoverService {
 	/** How the element reads where it is declared, or {@code null} when it is not a declaration. */
 	protected String declaration(EObject element) {
 		if (element instanceof ActionDefinition definition) {
-			return qualifiedSignature(definition) + exclusions(definition);
+			return qualifiedSignature(definition) + durationClause(definition.getDuration()) + exclusions(definition);
 		}
 		if (element instanceof Parameter parameter && parameter.eContainer() instanceof ActionDefinition definition) {
 			return "// parameter of " + qualifiedSignature(definition) + "\n" + typed(parameter.getName(), parameter.getType());
@@ -50,7 +51,8 @@ public class RobotClassHoverService extends HoverService {
 			return block("struct " + struct.getName(), struct.getFields().stream().map(f -> typed(f.getName(), f.getType())).toList());
 		}
 		if (element instanceof ResourceComponent resource) {
-			return block("resource " + resource.getName(), resource.getActions().stream().map(a -> "action " + Labels.signature(a)).toList());
+			return block("resource " + resource.getName(),
+					resource.getActions().stream().map(a -> "action " + Labels.signature(a) + durationClause(a.getDuration())).toList());
 		}
 		if (element instanceof RobotClass robotClass) {
 			return "robot class " + robotClass.getName() + "\n// resources: "
@@ -66,6 +68,11 @@ public class RobotClassHoverService extends HoverService {
 	protected static String qualifiedSignature(ActionDefinition definition) {
 		ResourceComponent resource = definition.getResource();
 		return (resource == null ? "" : resource.getName() + ".") + Labels.signature(definition);
+	}
+
+	/** {@code  duration 2 .. 6 s} as written after a signature or call, or nothing when there is no (valid) duration. */
+	protected static String durationClause(Duration duration) {
+		return duration == null || duration.getUnit() == null ? "" : " duration " + Labels.duration(duration);
 	}
 
 	/** The actions this one never overlaps with, whichever side declares it (the relation is symmetric). */

@@ -100,6 +100,11 @@ class LspFeaturesTest {
 	}
 
 	@Test
+	void aDurationIsOfferedItsUnits() throws Exception {
+		assertEquals(List.of("min", "ms", "s"), completions("    a: Head.Capture() duration 2 |"));
+	}
+
+	@Test
 	void aRobotClassParameterIsOfferedItsTypes() throws Exception {
 		Path scratch = workspace.resolve("service-robot/scratch.robotclass");
 		String text = Files.readString(robotClass).replace("action OpenGripper()", "action OpenGripper(width: |)");
@@ -111,13 +116,25 @@ class LspFeaturesTest {
 	void hoversShowAVariablesTypeAndAnActionsSignature() throws Exception {
 		String text = Files.readString(grasp);
 		assertEquals("```\nvar cup: Vector3 = {x: 1.2, y: 0.4, z: 0.8}\n```", hover(grasp, text, "target = c|up"));
-		assertEquals("```\nBase.MoveTo(target: Vector3): bool\n// never at the same time as LeftArm.MoveManipulator\n```",
+		assertEquals("```\nBase.MoveTo(target: Vector3): bool duration 2 .. 6 s\n// never at the same time as LeftArm.MoveManipulator\n```",
 				hover(grasp, text, "Base.Mo|veTo"));
-		assertEquals("```\napproach: Base.MoveTo(target = cup) -> arrived\n// calls Base.MoveTo(target: Vector3): bool\n```",
+		assertEquals("```\napproach: Base.MoveTo(target = cup) -> arrived\n// calls Base.MoveTo(target: Vector3): bool duration 2 .. 6 s\n```",
 				hover(grasp, text, "appr|oach:"));
+		String timed = text.replace("-> arrived\n", "-> arrived duration 3 s\n");
+		Path scratch = workspace.resolve("service-robot/timed.lanes");
+		Files.writeString(scratch, timed);
+		editor.openAndAwaitDiagnostics(scratch, timed);
+		assertEquals("```\napproach: Base.MoveTo(target = cup) -> arrived duration 3 s\n// calls Base.MoveTo(target: Vector3): bool duration 2 .. 6 s\n```",
+				hover(scratch, timed, "appr|oach:"));
+		editor.close(scratch);
+		Path untimed = workspace.resolve("broken/invalid-repeat.lanes");
+		editor.openAndAwaitDiagnostics(untimed);
+		assertEquals("```\nhalt: Base.Stop()\n// calls Base.Stop()\n// no duration declared: timing assumes 1 s\n```",
+				hover(untimed, Files.readString(untimed), "ha|lt:"));
+		editor.close(untimed);
 		assertEquals("```\n// parameter of LeftArm.MoveManipulator(targetPose: Vector3, orientation: Vector3): string\norientation: Vector3\n```",
 				hover(grasp, text, "orient|ation = down"));
-		assertEquals("```\nresource Head {\n    action Capture(): string\n}\n```", hover(robotClass, Files.readString(robotClass), "resource He|ad"));
+		assertEquals("```\nresource Head {\n    action Capture(): string duration 200 ms\n}\n```", hover(robotClass, Files.readString(robotClass), "resource He|ad"));
 	}
 
 	@Test
@@ -140,9 +157,9 @@ class LspFeaturesTest {
 	@Test
 	void theOutlineShowsStructsResourcesAndActionsOfTheRobotClass() throws Exception {
 		assertEquals(List.of("Class ServiceRobot", "  Struct Vector3", "    Field x (float)", "    Field y (float)", "    Field z (float)",
-				"  Interface Base", "    Method MoveTo ((target: Vector3): bool)", "  Interface Head", "    Method Capture ((): string)",
-				"  Interface LeftArm", "    Method MoveManipulator ((targetPose: Vector3, orientation: Vector3): string)",
-				"    Method OpenGripper (())", "    Method CloseGripper (())"), outline(robotClass));
+				"  Interface Base", "    Method MoveTo ((target: Vector3): bool, 2 .. 6 s)", "  Interface Head", "    Method Capture ((): string, 200 ms)",
+				"  Interface LeftArm", "    Method MoveManipulator ((targetPose: Vector3, orientation: Vector3): string, 1.5 .. 4 s)",
+				"    Method OpenGripper ((), 500 ms)", "    Method CloseGripper ((), 500 ms)"), outline(robotClass));
 	}
 
 	@Test
@@ -169,6 +186,15 @@ class LspFeaturesTest {
 				"8:5 function+declaration", "8:15 interface", "8:20 method", "8:27 parameter", "8:36 variable", "8:44 variable",
 				"10:87 keyword", "10:93 function")), String.join("\n", tokens));
 		assertTrue(!tokens.contains("3:30 number"), "1.2 is one number");
+	}
+
+	@Test
+	void durationsAreColouredAsNumbersAndUnits() throws Exception {
+		// Line 17: "    action MoveManipulator(...): string duration 1.5 .. 4 s"
+		List<String> tokens = colouring(robotClass, Files.readString(robotClass));
+		assertTrue(tokens.containsAll(List.of("17:79 keyword", "17:88 number", "17:95 number", "17:97 enumMember", "13:39 number",
+				"13:43 enumMember")), String.join("\n", tokens));
+		assertTrue(!tokens.contains("17:90 number"), "1.5 is one number");
 	}
 
 	@ParameterizedTest
