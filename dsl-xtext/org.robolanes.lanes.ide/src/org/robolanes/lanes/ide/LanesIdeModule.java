@@ -6,6 +6,7 @@ import org.eclipse.xtext.ide.serializer.hooks.IReferenceUpdater;
 import org.eclipse.xtext.ide.serializer.impl.PartialSerializer;
 import org.eclipse.xtext.ide.serializer.impl.RegionDiffFormatter;
 import org.eclipse.xtext.ide.server.hover.IHoverService;
+import org.eclipse.xtext.ide.server.signatureHelp.ISignatureHelpService;
 import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolDetailsProvider;
 import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolKindProvider;
 import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolNameProvider;
@@ -14,6 +15,7 @@ import org.robolanes.lanes.ide.hover.LanesHoverService;
 import org.robolanes.lanes.ide.serializer.GroupAwarePartialSerializer;
 import org.robolanes.lanes.ide.serializer.IndentingRegionDiffFormatter;
 import org.robolanes.lanes.ide.serializer.RemovalTolerantReferenceUpdater;
+import org.robolanes.lanes.ide.signature.CallSignatureHelp;
 import org.robolanes.robotclass.ide.highlighting.NameHighlighting;
 import org.robolanes.robotclass.ide.symbols.DeclaredNames;
 import org.robolanes.robotclass.ide.symbols.SymbolDetails;
@@ -24,7 +26,7 @@ import org.robolanes.robotclass.ide.symbols.SymbolKinds;
  * diagram's) come back as small, well-indented text changes that leave the rest of the file alone.
  * The others serve the language server and the Eclipse editors alike: completion that knows resources
  * and types, colouring by what a name stands for, hovers that show declarations, an outline of
- * variables and actions.
+ * variables and actions; for the language server also the signature of a call being written.
  */
 public class LanesIdeModule extends AbstractLanesIdeModule {
 
@@ -50,6 +52,10 @@ public class LanesIdeModule extends AbstractLanesIdeModule {
 
 	public Class<? extends IHoverService> bindIHoverService() {
 		return LanesHoverService.class;
+	}
+
+	public Class<? extends ISignatureHelpService> bindISignatureHelpService() {
+		return CallSignatureHelp.class;
 	}
 
 	public Class<? extends DocumentSymbolNameProvider> bindDocumentSymbolNameProvider() {

@@ -22,6 +22,9 @@ import org.eclipse.lsp4j.HoverParams;
 import org.eclipse.lsp4j.Location;
 import org.eclipse.lsp4j.Position;
 import org.eclipse.lsp4j.SemanticTokensParams;
+import org.eclipse.lsp4j.SignatureHelp;
+import org.eclipse.lsp4j.SignatureHelpParams;
+import org.eclipse.lsp4j.SignatureInformation;
 import org.eclipse.lsp4j.TextEdit;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -32,8 +35,8 @@ import org.junit.jupiter.params.provider.MethodSource;
 
 /**
  * What an editor connected to {@code robolanes lsp} shows on the shipped service-robot example:
- * completions at given positions (written {@code |} in the text), hover texts, where "go to
- * definition" leads, the outline, the formatted text and the colouring.
+ * completions and signatures at given positions (written {@code |} in the text), hover texts, where
+ * "go to definition" leads, the outline, the formatted text and the colouring.
  */
 class LspFeaturesTest {
 
@@ -97,6 +100,16 @@ class LspFeaturesTest {
 		List<String> beforeTheVariables = completions(workspace.resolve("service-robot/scratch.lanes"),
 				Files.readString(grasp).replace("    var cup", "    |\n    var cup"));
 		assertTrue(beforeTheVariables.contains("var"), beforeTheVariables.toString());
+	}
+
+	@Test
+	void whileArgumentsAreTypedTheCalledSignatureShowsWithTheParameterAtHand() throws Exception {
+		String manipulator = "LeftArm.MoveManipulator(targetPose: Vector3, orientation: Vector3): string";
+		assertEquals(manipulator + " [orientation: Vector3]", signature("    a: LeftArm.MoveManipulator(targetPose = cup, |)"));
+		assertEquals(manipulator + " [targetPose: Vector3]", signature("    a: LeftArm.MoveManipulator(orientation = down, targetPose = c|)"));
+		assertEquals("Base.MoveTo(target: Vector3): bool [target: Vector3]", signature("    a: Base.MoveTo(|"));
+		assertEquals("", signature("    a: Base.Mo|veTo(target = cup)"));
+		assertEquals("", signature("    a: Base.MoveTo(target = cup) -> |"));
 	}
 
 	@Test
@@ -228,16 +241,38 @@ class LspFeaturesTest {
 	}
 
 	private static List<CompletionItem> completionItems(Path file, String text) throws Exception {
+		return atCursor(file, text, position -> editor.server().getTextDocumentService().completion(new CompletionParams(document(file), position))
+				.get(EditorSession.TIMEOUT_SECONDS, TimeUnit.SECONDS).getRight().getItems());
+	}
+
+	/** Opens the file with {@code text} where {@code |} marks the cursor, asks at the cursor, and closes it. */
+	private static <T> T atCursor(Path file, String text, Request<T> request) throws Exception {
 		Position position = positionOf(text, text.indexOf('|'));
 		String withoutCursor = text.replace("|", "");
 		Files.writeString(file, withoutCursor);
 		editor.openAndAwaitDiagnostics(file, withoutCursor);
 		try {
-			return editor.server().getTextDocumentService().completion(new CompletionParams(document(file), position))
-					.get(EditorSession.TIMEOUT_SECONDS, TimeUnit.SECONDS).getRight().getItems();
+			return request.at(position);
 		} finally {
 			editor.close(file);
 		}
+	}
+
+	private interface Request<T> {
+		T at(Position position) throws Exception;
+	}
+
+	/** {@code signature [active parameter]} where {@code |} stands in a line added to the grasp sequence; empty if none. */
+	private static String signature(String line) throws Exception {
+		String text = Files.readString(grasp).replace("    grasp:", line + "\n    grasp:");
+		Path file = workspace.resolve("service-robot/scratch.lanes");
+		SignatureHelp help = atCursor(file, text, position -> editor.server().getTextDocumentService()
+				.signatureHelp(new SignatureHelpParams(document(file), position)).get(EditorSession.TIMEOUT_SECONDS, TimeUnit.SECONDS));
+		if (help.getSignatures().isEmpty()) {
+			return "";
+		}
+		SignatureInformation shown = help.getSignatures().get(help.getActiveSignature());
+		return shown.getLabel() + " [" + shown.getParameters().get(help.getActiveParameter()).getLabel().getLeft() + "]";
 	}
 
 	/** The hover where {@code |} stands in {@code marked}, which occurs in the file's text. */
