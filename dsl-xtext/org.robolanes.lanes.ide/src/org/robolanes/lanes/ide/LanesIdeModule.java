@@ -1,10 +1,13 @@
 package org.robolanes.lanes.ide;
 
 import org.eclipse.xtext.ide.editor.contentassist.IdeContentProposalProvider;
+import org.eclipse.xtext.ide.editor.quickfix.IQuickFixProvider;
 import org.eclipse.xtext.ide.editor.syntaxcoloring.ISemanticHighlightingCalculator;
 import org.eclipse.xtext.ide.serializer.hooks.IReferenceUpdater;
 import org.eclipse.xtext.ide.serializer.impl.PartialSerializer;
 import org.eclipse.xtext.ide.serializer.impl.RegionDiffFormatter;
+import org.eclipse.xtext.ide.server.codeActions.ICodeActionService2;
+import org.eclipse.xtext.ide.server.codeActions.QuickFixCodeActionService;
 import org.eclipse.xtext.ide.server.hover.IHoverService;
 import org.eclipse.xtext.ide.server.signatureHelp.ISignatureHelpService;
 import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolDetailsProvider;
@@ -12,6 +15,7 @@ import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolKi
 import org.eclipse.xtext.ide.server.symbol.DocumentSymbolMapper.DocumentSymbolNameProvider;
 import org.robolanes.lanes.ide.contentassist.LanesContentProposalProvider;
 import org.robolanes.lanes.ide.hover.LanesHoverService;
+import org.robolanes.lanes.ide.quickfix.DependencyQuickFixes;
 import org.robolanes.lanes.ide.serializer.GroupAwarePartialSerializer;
 import org.robolanes.lanes.ide.serializer.IndentingRegionDiffFormatter;
 import org.robolanes.lanes.ide.serializer.RemovalTolerantReferenceUpdater;
@@ -26,7 +30,8 @@ import org.robolanes.robotclass.ide.symbols.SymbolKinds;
  * diagram's) come back as small, well-indented text changes that leave the rest of the file alone.
  * The others serve the language server and the Eclipse editors alike: completion that knows resources
  * and types, colouring by what a name stands for, hovers that show declarations, an outline of
- * variables and actions; for the language server also the signature of a call being written.
+ * variables and actions, the quick fixes that messages name; for the language server also the
+ * signature of a call being written and the quick fixes as code actions.
  */
 public class LanesIdeModule extends AbstractLanesIdeModule {
 
@@ -52,6 +57,14 @@ public class LanesIdeModule extends AbstractLanesIdeModule {
 
 	public Class<? extends IHoverService> bindIHoverService() {
 		return LanesHoverService.class;
+	}
+
+	public Class<? extends IQuickFixProvider> bindIQuickFixProvider() {
+		return DependencyQuickFixes.class;
+	}
+
+	public Class<? extends ICodeActionService2> bindICodeActionService2() {
+		return QuickFixCodeActionService.class;
 	}
 
 	public Class<? extends ISignatureHelpService> bindISignatureHelpService() {

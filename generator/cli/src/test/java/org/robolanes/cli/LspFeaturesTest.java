@@ -9,8 +9,13 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Map;
+import java.util.Set;
 import java.util.concurrent.TimeUnit;
 
+import org.eclipse.lsp4j.CodeAction;
+import org.eclipse.lsp4j.CodeActionContext;
+import org.eclipse.lsp4j.CodeActionParams;
 import org.eclipse.lsp4j.CompletionItem;
 import org.eclipse.lsp4j.CompletionParams;
 import org.eclipse.lsp4j.DefinitionParams;
@@ -26,6 +31,7 @@ import org.eclipse.lsp4j.SignatureHelp;
 import org.eclipse.lsp4j.SignatureHelpParams;
 import org.eclipse.lsp4j.SignatureInformation;
 import org.eclipse.lsp4j.TextEdit;
+import org.eclipse.lsp4j.jsonrpc.messages.Either;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -36,7 +42,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 /**
  * What an editor connected to {@code robolanes lsp} shows on the shipped service-robot example:
  * completions and signatures at given positions (written {@code |} in the text), hover texts, where
- * "go to definition" leads, the outline, the formatted text and the colouring.
+ * "go to definition" leads, the outline, the formatted text, the colouring and the quick fixes.
  */
 class LspFeaturesTest {
 
@@ -110,6 +116,28 @@ class LspFeaturesTest {
 		assertEquals("Base.MoveTo(target: Vector3): bool [target: Vector3]", signature("    a: Base.MoveTo(|"));
 		assertEquals("", signature("    a: Base.Mo|veTo(target = cup)"));
 		assertEquals("", signature("    a: Base.MoveTo(target = cup) -> |"));
+	}
+
+	@Test
+	void theFixAMessageNamesIsOfferedAndWritesOnlyThatChange() throws Exception {
+		assertFixed("broken/unordered-on-resource.lanes", "Add 'after first' to 'second'", "second: Arm.Drop()", "second: Arm.Drop() after first");
+		assertFixed("broken/data-race.lanes", "Add 'after next' to 'again'", "y: 0.0 }) after drop", "y: 0.0 }) after drop, next");
+		assertFixed("broken/redundant-dependency.lanes", "Remove 'after stop' from 'drop'", "Arm.Drop() after stop, look", "Arm.Drop() after look");
+	}
+
+	/** Asks for the fixes of the file's first diagnostic, applies the one titled so, and compares with the text expected. */
+	private static void assertFixed(String example, String title, String before, String after) throws Exception {
+		Path file = workspace.resolve(example);
+		String text = Files.readString(file);
+		List<org.eclipse.lsp4j.Diagnostic> diagnostics = editor.openAndAwaitDiagnostics(file);
+		List<CodeAction> fixes = editor.server().getTextDocumentService()
+				.codeAction(new CodeActionParams(document(file), diagnostics.get(0).getRange(), new CodeActionContext(diagnostics.subList(0, 1))))
+				.get(EditorSession.TIMEOUT_SECONDS, TimeUnit.SECONDS).stream().map(Either::getRight).toList();
+		assertEquals(List.of(title), fixes.stream().map(CodeAction::getTitle).toList());
+		Map<String, List<TextEdit>> changes = fixes.get(0).getEdit().getChanges();
+		assertEquals(Set.of(EditorSession.uri(file)), changes.keySet());
+		assertEquals(text.replace(before, after), applied(text, changes.get(EditorSession.uri(file))));
+		editor.close(file);
 	}
 
 	@Test
