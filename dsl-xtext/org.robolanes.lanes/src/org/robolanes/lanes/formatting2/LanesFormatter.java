@@ -1,14 +1,11 @@
 package org.robolanes.lanes.formatting2;
 
-import java.util.Map;
 import java.util.regex.Pattern;
 
 import org.eclipse.xtext.formatting2.AbstractJavaFormatter;
-import org.eclipse.xtext.formatting2.FormatterPreferenceKeys;
 import org.eclipse.xtext.formatting2.FormatterRequest;
 import org.eclipse.xtext.formatting2.IFormattableDocument;
 import org.eclipse.xtext.formatting2.regionaccess.ISemanticRegion;
-import org.eclipse.xtext.preferences.MapBasedPreferenceValues;
 import org.robolanes.Action;
 import org.robolanes.Argument;
 import org.robolanes.Duration;
@@ -18,6 +15,7 @@ import org.robolanes.Sequence;
 import org.robolanes.StructLiteral;
 import org.robolanes.Variable;
 import org.robolanes.robotclass.formatting2.DurationLayout;
+import org.robolanes.robotclass.formatting2.Indentation;
 
 /**
  * Lays out sequences as the shipped examples are written: one import, variable or action per line,
@@ -30,11 +28,7 @@ public class LanesFormatter extends AbstractJavaFormatter {
 
 	@Override
 	protected void initialize(FormatterRequest request) {
-		// Xtext indents with a tab by default; RoboLanes files use four spaces.
-		if ("\t".equals(request.getPreferences().getPreference(FormatterPreferenceKeys.indentation))) {
-			request.setPreferences(new MapBasedPreferenceValues(request.getPreferences(),
-					new java.util.HashMap<>(Map.of(FormatterPreferenceKeys.indentation.getId(), "    "))));
-		}
+		Indentation.fourSpacesUnlessAsked(request);
 		super.initialize(request);
 	}
 

@@ -211,11 +211,37 @@ class LspFeaturesTest {
 				.replace("{ ", "{").replace(" -> ", "->").replace("    grasp:    ", "grasp:    ");
 		Path scratch = workspace.resolve("service-robot/untidy.lanes");
 		Files.writeString(scratch, untidy);
-		editor.openAndAwaitDiagnostics(scratch, untidy);
-		FormattingOptions options = new FormattingOptions(4, true);
-		List<? extends TextEdit> edits = editor.server().getTextDocumentService()
-				.formatting(new DocumentFormattingParams(document(scratch), options)).get(EditorSession.TIMEOUT_SECONDS, TimeUnit.SECONDS);
-		assertEquals(written, applied(untidy, edits));
+		assertEquals(written, formatted(scratch, untidy));
+	}
+
+	@Test
+	void formattingLaysOutARobotClassAsTheExamplesAreWritten() throws Exception {
+		String written = Files.readString(robotClass);
+		String untidy = written.replace("\n    ", "\n").replace("x: float", "x :float").replace(", orientation", " ,orientation")
+				.replace("duration 500 ms", "duration   500ms").replace("(target: Vector3)", "( target: Vector3 )").replace("}\nresource", "} resource");
+		Path scratch = workspace.resolve("service-robot/untidy.robotclass");
+		Files.writeString(scratch, untidy.replace("ServiceRobot", "UntidyRobot"));
+		assertEquals(written.replace("ServiceRobot", "UntidyRobot"), formatted(scratch, untidy.replace("ServiceRobot", "UntidyRobot")));
+	}
+
+	@ParameterizedTest
+	@MethodSource("org.robolanes.cli.LspDiagnosticsTest#examples")
+	void formattingAShippedExampleChangesNothing(String example) throws Exception {
+		Path file = workspace.resolve(example);
+		assertEquals(Files.readString(file), formatted(file, Files.readString(file)));
+	}
+
+	/** The text as formatting leaves it, with an editor's usual options (four spaces). */
+	private static String formatted(Path file, String text) throws Exception {
+		editor.openAndAwaitDiagnostics(file, text);
+		try {
+			List<? extends TextEdit> edits = editor.server().getTextDocumentService()
+					.formatting(new DocumentFormattingParams(document(file), new FormattingOptions(4, true)))
+					.get(EditorSession.TIMEOUT_SECONDS, TimeUnit.SECONDS);
+			return applied(text, edits);
+		} finally {
+			editor.close(file);
+		}
 	}
 
 	@Test
