@@ -18,6 +18,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.Executors;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Predicate;
 import java.util.function.Supplier;
 
 import org.eclipse.lsp4j.ClientCapabilities;
@@ -146,9 +147,13 @@ final class EditorSession implements AutoCloseable {
 		return next.get(TIMEOUT_SECONDS, TimeUnit.SECONDS);
 	}
 
-	/** Replaces the open file's text as an editor does, and waits for the next diagnostics of {@code awaited}. */
-	List<Diagnostic> changeAndAwaitDiagnostics(Path file, String text, int version, Path awaited) throws Exception {
-		CompletableFuture<List<Diagnostic>> next = diagnostics.next(uri(awaited));
+	/**
+	 * Replaces the open file's text as an editor does, and waits for diagnostics of {@code awaited} that
+	 * {@code expected} accepts: publications of its earlier state may still be under way.
+	 */
+	List<Diagnostic> changeAndAwaitDiagnostics(Path file, String text, int version, Path awaited, Predicate<List<Diagnostic>> expected)
+			throws Exception {
+		CompletableFuture<List<Diagnostic>> next = diagnostics.next(uri(awaited), expected);
 		server.getTextDocumentService().didChange(new DidChangeTextDocumentParams(new VersionedTextDocumentIdentifier(uri(file), version),
 				List.of(new TextDocumentContentChangeEvent(text))));
 		return next.get(TIMEOUT_SECONDS, TimeUnit.SECONDS);
@@ -199,20 +204,29 @@ final class EditorSession implements AutoCloseable {
 	/** The client's side: it keeps what the server publishes, and answers what it asks. */
 	private static final class Diagnostics implements LanguageClient {
 
-		private final Map<String, CompletableFuture<List<Diagnostic>>> awaited = new ConcurrentHashMap<>();
+		private final Map<String, Awaited> awaited = new ConcurrentHashMap<>();
+
+		private record Awaited(CompletableFuture<List<Diagnostic>> diagnostics, Predicate<List<Diagnostic>> accepted) {
+		}
 
 		/** The diagnostics of the next publication for the file. */
 		CompletableFuture<List<Diagnostic>> next(String uri) {
+			return next(uri, any -> true);
+		}
+
+		/** The diagnostics of the next publication for the file that {@code accepted} accepts. */
+		CompletableFuture<List<Diagnostic>> next(String uri, Predicate<List<Diagnostic>> accepted) {
 			CompletableFuture<List<Diagnostic>> next = new CompletableFuture<>();
-			awaited.put(uri, next);
+			awaited.put(uri, new Awaited(next, accepted));
 			return next;
 		}
 
 		@Override
 		public void publishDiagnostics(PublishDiagnosticsParams published) {
-			CompletableFuture<List<Diagnostic>> waiting = awaited.remove(normalized(published.getUri()));
-			if (waiting != null) {
-				waiting.complete(published.getDiagnostics());
+			String uri = normalized(published.getUri());
+			Awaited waiting = awaited.get(uri);
+			if (waiting != null && waiting.accepted().test(published.getDiagnostics()) && awaited.remove(uri, waiting)) {
+				waiting.diagnostics().complete(published.getDiagnostics());
 			}
 		}
 

@@ -35,7 +35,7 @@ class LspSessionTest {
 			assertEquals(List.of(), editor.openAndAwaitDiagnostics(grasp));
 			assertEquals(List.of(), editor.openAndAwaitDiagnostics(robotClass));
 			String renamed = Files.readString(robotClass).replace("action MoveTo", "action DriveTo");
-			List<Diagnostic> diagnostics = editor.changeAndAwaitDiagnostics(robotClass, renamed, 2, grasp);
+			List<Diagnostic> diagnostics = editor.changeAndAwaitDiagnostics(robotClass, renamed, 2, grasp, published -> !published.isEmpty());
 			assertEquals(List.of("8:15 unknown-reference"), diagnostics.stream()
 					.map(d -> (d.getRange().getStart().getLine() + 1) + ":" + (d.getRange().getStart().getCharacter() + 1) + " " + d.getCode().getLeft())
 					.toList());
