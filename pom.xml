@@ -45,6 +45,7 @@
     <module>dsl-xtext/org.robolanes.lanes</module>
     <module>dsl-xtext/org.robolanes.lanes.ide</module>
     <module>generator/org.robolanes.generator</module>
+    <module>render</module>
     <module>design</module>
     <module>tests/org.robolanes.lanes.tests</module>
     <module>tests/org.robolanes.generator.tests</module>

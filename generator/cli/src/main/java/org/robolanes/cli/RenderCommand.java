@@ -12,7 +12,7 @@ import org.eclipse.emf.ecore.resource.Resource;
 import org.eclipse.xtext.resource.XtextResource;
 import org.robolanes.Sequence;
 import org.robolanes.studio.files.AtomicFile;
-import org.robolanes.studio.render.LaneSvg;
+import org.robolanes.render.LaneSvg;
 
 /** {@code robolanes render FILE.lanes -o OUT.svg}: the lane picture of a sequence, with the editor's layout. */
 final class RenderCommand {

@@ -15,7 +15,7 @@ import org.robolanes.analysis.timing.ParallelisationHints.Hint;
 import org.robolanes.analysis.timing.Schedule;
 import org.robolanes.analysis.timing.TimingAnalysis;
 import org.robolanes.studio.files.AtomicFile;
-import org.robolanes.studio.render.GanttChart;
+import org.robolanes.render.GanttChart;
 
 /**
  * {@code robolanes simulate FILE.lanes [--runs N] [--seed S] [--iterations K] [--gantt OUT.svg|OUT.html] [--format text|json]}:

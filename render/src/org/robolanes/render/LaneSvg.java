@@ -1,4 +1,4 @@
-package org.robolanes.studio.render;
+package org.robolanes.render;
 
 import java.util.List;
 import java.util.Locale;
@@ -11,11 +11,11 @@ import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
 import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
-import org.robolanes.studio.layout.ActionBox;
-import org.robolanes.studio.layout.LaneLayout;
-import org.robolanes.studio.layout.VariableGrid;
-import org.robolanes.studio.layout.LaneLayout.Box;
-import org.robolanes.studio.layout.LaneLayout.Lane;
+import org.robolanes.render.layout.ActionBox;
+import org.robolanes.render.layout.LaneLayout;
+import org.robolanes.render.layout.VariableGrid;
+import org.robolanes.render.layout.LaneLayout.Box;
+import org.robolanes.render.layout.LaneLayout.Lane;
 
 /**
  * The lane picture of a sequence as a static SVG, with the editor's layout: {@link LaneLayout},

@@ -1,4 +1,4 @@
-package org.robolanes.studio.render;
+package org.robolanes.render;
 
 import java.util.HashSet;
 import java.util.List;
@@ -11,8 +11,8 @@ import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.Schedule;
 import org.robolanes.analysis.timing.TimeRange;
 import org.robolanes.analysis.timing.TimingAnalysis;
-import org.robolanes.studio.layout.LaneLayout;
-import org.robolanes.studio.layout.TextMetrics;
+import org.robolanes.render.layout.LaneLayout;
+import org.robolanes.render.layout.TextMetrics;
 
 /**
  * The nominal schedule as a Gantt chart: one row per resource (the lanes, in the robot class's

@@ -1,4 +1,4 @@
-package org.robolanes.studio.layout;
+package org.robolanes.render.layout;
 
 import java.util.ArrayList;
 import java.util.HashMap;

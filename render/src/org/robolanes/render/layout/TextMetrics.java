@@ -1,4 +1,4 @@
-package org.robolanes.studio.layout;
+package org.robolanes.render.layout;
 
 /**
  * How wide text is in DejaVu Sans, the font the editor and the pictures use: the advance widths of

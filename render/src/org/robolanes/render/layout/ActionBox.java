@@ -1,10 +1,10 @@
-package org.robolanes.studio.layout;
+package org.robolanes.render.layout;
 
 import org.robolanes.Action;
 import org.robolanes.Duration;
 import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
-import org.robolanes.studio.layout.LaneLayout.Size;
+import org.robolanes.render.layout.LaneLayout.Size;
 
 /**
  * An action's box, as the editor and {@code robolanes render} draw it: its name in bold over its
