@@ -56,6 +56,8 @@
     <module>updatesite/org.robolanes.feature</module>
     <module>updatesite/org.robolanes.design.feature</module>
     <module>updatesite</module>
+    <module>tests/org.robolanes.ide.check</module>
+    <module>tests/org.robolanes.ide.install</module>
   </modules>
 
   <dependencyManagement>
