@@ -47,6 +47,7 @@
     <module>generator/org.robolanes.generator</module>
     <module>render</module>
     <module>design</module>
+    <module>ide/org.robolanes.ui</module>
     <module>tests/org.robolanes.lanes.tests</module>
     <module>tests/org.robolanes.generator.tests</module>
     <module>tests/org.robolanes.design.tests</module>

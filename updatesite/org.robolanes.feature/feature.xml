@@ -27,4 +27,5 @@
    <plugin id="org.robolanes.lanes.ide" version="0.0.0"/>
    <plugin id="org.robolanes.generator" version="0.0.0"/>
    <plugin id="org.robolanes.render" version="0.0.0"/>
+   <plugin id="org.robolanes.ui" version="0.0.0"/>
 </feature>

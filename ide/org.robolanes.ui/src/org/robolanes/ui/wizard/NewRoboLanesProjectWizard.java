@@ -1,0 +1,81 @@
+package org.robolanes.ui.wizard;
+
+import java.io.IOException;
+import java.lang.reflect.InvocationTargetException;
+
+import org.eclipse.core.resources.IProject;
+import org.eclipse.core.resources.IProjectDescription;
+import org.eclipse.core.resources.ResourcesPlugin;
+import org.eclipse.core.runtime.CoreException;
+import org.eclipse.core.runtime.IPath;
+import org.eclipse.core.runtime.IProgressMonitor;
+import org.eclipse.core.runtime.SubMonitor;
+import org.eclipse.jface.dialogs.MessageDialog;
+import org.eclipse.jface.viewers.IStructuredSelection;
+import org.eclipse.jface.wizard.Wizard;
+import org.eclipse.ui.INewWizard;
+import org.eclipse.ui.IWorkbench;
+import org.eclipse.ui.actions.WorkspaceModifyOperation;
+import org.eclipse.ui.dialogs.WizardNewProjectCreationPage;
+import org.robolanes.ui.builder.RoboLanesNature;
+
+/** "New RoboLanes project": a project with the RoboLanes nature (so its files are validated), filled with a chosen example. */
+public class NewRoboLanesProjectWizard extends Wizard implements INewWizard {
+
+	private WizardNewProjectCreationPage namePage;
+	private ExampleChoicePage examplePage;
+
+	@Override
+	public void init(IWorkbench workbench, IStructuredSelection selection) {
+		setWindowTitle("New RoboLanes Project");
+		setNeedsProgressMonitor(true);
+	}
+
+	@Override
+	public void addPages() {
+		namePage = new WizardNewProjectCreationPage("name");
+		namePage.setTitle("RoboLanes project");
+		namePage.setDescription("A project for robot classes (.robotclass) and sequences (.lanes).");
+		addPage(namePage);
+		examplePage = new ExampleChoicePage(ExampleProjects.names());
+		addPage(examplePage);
+	}
+
+	@Override
+	public boolean performFinish() {
+		IProject project = namePage.getProjectHandle();
+		String example = examplePage.example();
+		try {
+			getContainer().run(true, false, new WorkspaceModifyOperation() {
+				@Override
+				protected void execute(IProgressMonitor monitor) throws CoreException, InvocationTargetException {
+					SubMonitor progress = SubMonitor.convert(monitor, "Creating " + project.getName(), 3);
+					create(project, namePage.useDefaults() ? null : namePage.getLocationPath().append(project.getName()), progress.split(1));
+					try {
+						ExampleProjects.copy(example, project, progress.split(2));
+					} catch (IOException e) {
+						throw new InvocationTargetException(e);
+					}
+				}
+			});
+			return true;
+		} catch (InvocationTargetException failed) {
+			MessageDialog.openError(getShell(), getWindowTitle(), "The project could not be created: " + failed.getCause().getMessage());
+		} catch (InterruptedException cancelled) {
+			Thread.currentThread().interrupt();
+		}
+		return false;
+	}
+
+	/** Creates and opens the project with the RoboLanes nature; a null location means the workspace. */
+	static void create(IProject project, IPath location, IProgressMonitor monitor) throws CoreException {
+		SubMonitor progress = SubMonitor.convert(monitor, 3);
+		IProjectDescription description = ResourcesPlugin.getWorkspace().newProjectDescription(project.getName());
+		description.setLocation(location);
+		project.create(description, progress.split(1));
+		project.open(progress.split(1));
+		description = project.getDescription();
+		description.setNatureIds(new String[] { RoboLanesNature.ID });
+		project.setDescription(description, progress.split(1));
+	}
+}
