@@ -51,6 +51,7 @@
     <module>tests/org.robolanes.lanes.tests</module>
     <module>tests/org.robolanes.generator.tests</module>
     <module>tests/org.robolanes.design.tests</module>
+    <module>tests/org.robolanes.ui.tests</module>
     <module>studio</module>
     <module>generator/cli</module>
     <module>bench</module>

@@ -8,15 +8,15 @@ import org.eclipse.swt.SWT;
 import org.eclipse.swt.graphics.Color;
 
 /**
- * How RoboLanes text is coloured: keywords, comments, strings and numbers from the grammar, and names
- * by what they stand for (the semantic token types of the IDE services, as the language server sends them).
+ * How RoboLanes text is coloured, by the semantic token types of the IDE services (as the language
+ * server sends them): keywords, comments, literals, and names by what they stand for.
  */
 final class Styles {
 
-	static final TextAttribute KEYWORD = new TextAttribute(new Color(127, 0, 85), null, SWT.BOLD);
-	static final TextAttribute COMMENT = new TextAttribute(new Color(63, 127, 95));
-	static final TextAttribute STRING = new TextAttribute(new Color(42, 0, 255));
-	static final TextAttribute NUMBER = new TextAttribute(new Color(125, 80, 0));
+	private static final TextAttribute KEYWORD = new TextAttribute(new Color(127, 0, 85), null, SWT.BOLD);
+	private static final TextAttribute COMMENT = new TextAttribute(new Color(63, 127, 95));
+	private static final TextAttribute STRING = new TextAttribute(new Color(42, 0, 255));
+	private static final TextAttribute NUMBER = new TextAttribute(new Color(125, 80, 0));
 
 	private static final TextAttribute TYPE = new TextAttribute(new Color(0, 110, 110), null, SWT.BOLD);
 	private static final TextAttribute ACTION = new TextAttribute(new Color(0, 0, 192), null, SWT.ITALIC);

@@ -2,12 +2,13 @@ package org.robolanes.ui.wizard;
 
 import java.io.IOException;
 import java.lang.reflect.InvocationTargetException;
+import java.net.URI;
 
 import org.eclipse.core.resources.IProject;
 import org.eclipse.core.resources.IProjectDescription;
 import org.eclipse.core.resources.ResourcesPlugin;
 import org.eclipse.core.runtime.CoreException;
-import org.eclipse.core.runtime.IPath;
+import org.eclipse.core.runtime.ILog;
 import org.eclipse.core.runtime.IProgressMonitor;
 import org.eclipse.core.runtime.SubMonitor;
 import org.eclipse.jface.dialogs.MessageDialog;
@@ -43,14 +44,16 @@ public class NewRoboLanesProjectWizard extends Wizard implements INewWizard {
 
 	@Override
 	public boolean performFinish() {
+		// Read the pages here, in the UI thread: the operation runs in another one.
 		IProject project = namePage.getProjectHandle();
+		URI location = namePage.useDefaults() ? null : namePage.getLocationURI();
 		String example = examplePage.example();
 		try {
 			getContainer().run(true, false, new WorkspaceModifyOperation() {
 				@Override
 				protected void execute(IProgressMonitor monitor) throws CoreException, InvocationTargetException {
 					SubMonitor progress = SubMonitor.convert(monitor, "Creating " + project.getName(), 3);
-					create(project, namePage.useDefaults() ? null : namePage.getLocationPath().append(project.getName()), progress.split(1));
+					create(project, location, progress.split(1));
 					try {
 						ExampleProjects.copy(example, project, progress.split(2));
 					} catch (IOException e) {
@@ -60,6 +63,7 @@ public class NewRoboLanesProjectWizard extends Wizard implements INewWizard {
 			});
 			return true;
 		} catch (InvocationTargetException failed) {
+			ILog.of(getClass()).error("Creating project " + project.getName() + " failed", failed.getCause());
 			MessageDialog.openError(getShell(), getWindowTitle(), "The project could not be created: " + failed.getCause().getMessage());
 		} catch (InterruptedException cancelled) {
 			Thread.currentThread().interrupt();
@@ -68,10 +72,10 @@ public class NewRoboLanesProjectWizard extends Wizard implements INewWizard {
 	}
 
 	/** Creates and opens the project with the RoboLanes nature; a null location means the workspace. */
-	static void create(IProject project, IPath location, IProgressMonitor monitor) throws CoreException {
+	private static void create(IProject project, URI location, IProgressMonitor monitor) throws CoreException {
 		SubMonitor progress = SubMonitor.convert(monitor, 3);
 		IProjectDescription description = ResourcesPlugin.getWorkspace().newProjectDescription(project.getName());
-		description.setLocation(location);
+		description.setLocationURI(location);
 		project.create(description, progress.split(1));
 		project.open(progress.split(1));
 		description = project.getDescription();
