@@ -56,6 +56,9 @@
       <command id="org.robolanes.ui.openLanePicture" categoryId="org.robolanes.ui.category" name="Open lane picture"
             description="Show the lane picture of the selected sequence"
             defaultHandler="org.robolanes.ui.commands.OpenLanePictureHandler"/>
+      <command id="org.robolanes.ui.addNature" categoryId="org.robolanes.ui.category" name="Validate RoboLanes files"
+            description="Validate the RoboLanes files of the selected project on every save"
+            defaultHandler="org.robolanes.ui.builder.AddNatureHandler"/>
    </extension>
    <extension point="org.eclipse.ui.menus">
       <menuContribution locationURI="menu:org.eclipse.ui.main.menu?after=additions">
@@ -79,6 +82,23 @@
             <command commandId="org.robolanes.ui.generateCode"/>
             <command commandId="org.robolanes.ui.openLanePicture"/>
          </menu>
+      </menuContribution>
+   </extension>
+   <!-- Projects not made by the wizard (imported, checked out) get validation from their Configure menu. -->
+   <extension point="org.eclipse.ui.menus">
+      <menuContribution locationURI="popup:org.eclipse.ui.projectConfigure?after=additions">
+         <command commandId="org.robolanes.ui.addNature">
+            <visibleWhen checkEnabled="false">
+               <with variable="selection">
+                  <count value="1"/>
+                  <iterate>
+                     <adapt type="org.eclipse.core.resources.IProject">
+                        <not><test property="org.eclipse.core.resources.projectNature" value="org.robolanes.ui.nature"/></not>
+                     </adapt>
+                  </iterate>
+               </with>
+            </visibleWhen>
+         </command>
       </menuContribution>
    </extension>
    <extension point="org.eclipse.ui.views">

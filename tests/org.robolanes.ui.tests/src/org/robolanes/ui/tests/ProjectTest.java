@@ -20,6 +20,7 @@ import org.eclipse.core.resources.IFolder;
 import org.eclipse.core.resources.IMarker;
 import org.eclipse.core.resources.IProject;
 import org.eclipse.core.resources.IResource;
+import org.eclipse.core.resources.ResourcesPlugin;
 import org.eclipse.core.runtime.CoreException;
 import org.eclipse.jface.text.IDocument;
 import org.eclipse.swt.SWT;
@@ -33,6 +34,7 @@ import org.eclipse.ui.texteditor.ITextEditor;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.robolanes.ui.builder.AddNatureHandler;
 import org.robolanes.ui.builder.ProblemMarkers;
 import org.robolanes.ui.builder.RoboLanesNature;
 import org.robolanes.ui.picture.LanePictureView;
@@ -98,6 +100,26 @@ class ProjectTest {
 		write(robotClass, robotClassText);
 		waitForBuild();
 		assertEquals(List.of(), markers(sequence), "fixing the robot class clears the sequence's marker");
+	}
+
+	@Test
+	void anImportedProjectIsValidatedOnceItHasTheNature() throws Exception {
+		IProject imported = ResourcesPlugin.getWorkspace().getRoot().getProject("imported");
+		imported.create(null);
+		imported.open(null);
+		try {
+			IFile copy = imported.getFile("empty-bin.lanes");
+			copy.create(new ByteArrayInputStream(sequenceText.replace("DriveBase.Stop()", "DriveBase.Stp()").getBytes(StandardCharsets.UTF_8)), false, null);
+			imported.getFile("vacuum.robotclass").create(new ByteArrayInputStream(robotClassText.getBytes(StandardCharsets.UTF_8)), false, null);
+			waitForBuild();
+			assertEquals(List.of(), markers(copy), "no nature, no validation");
+			AddNatureHandler.addNature(imported);
+			waitForBuild();
+			assertEquals(List.of("Unknown action 'DriveBase.Stp'. Did you mean 'DriveBase.Stop'?"),
+					markers(copy).stream().map(marker -> marker.getAttribute(IMarker.MESSAGE, "?")).toList());
+		} finally {
+			imported.delete(true, null);
+		}
 	}
 
 	@Test
