@@ -2,15 +2,22 @@ package org.robolanes.lanes;
 
 import org.eclipse.xtext.conversion.IValueConverterService;
 import org.eclipse.xtext.linking.impl.LinkingDiagnosticMessageProvider;
+import org.eclipse.xtext.parser.IParser;
 import org.eclipse.xtext.parser.antlr.ISyntaxErrorMessageProvider;
 import org.eclipse.xtext.scoping.IGlobalScopeProvider;
 import org.robolanes.lanes.conversion.LanesValueConverters;
+import org.robolanes.lanes.parser.BoundedLanesParser;
 import org.robolanes.lanes.scoping.LanesGlobalScopeProvider;
 import org.robolanes.robotclass.diagnostics.RoboLanesLinkingDiagnosticMessageProvider;
 import org.robolanes.robotclass.diagnostics.RoboLanesSyntaxErrorMessageProvider;
 
 /** Services of the sequence language beyond the generated defaults. */
 public class LanesRuntimeModule extends AbstractLanesRuntimeModule {
+
+	@Override
+	public Class<? extends IParser> bindIParser() {
+		return BoundedLanesParser.class;
+	}
 
 	@Override
 	public Class<? extends IGlobalScopeProvider> bindIGlobalScopeProvider() {

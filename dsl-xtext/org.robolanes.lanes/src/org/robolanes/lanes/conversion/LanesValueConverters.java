@@ -13,6 +13,17 @@ public class LanesValueConverters extends DurationValueConverters {
 
 	@ValueConverter(rule = "IntValue")
 	public IValueConverter<Integer> intValue() {
+		return checkedInt();
+	}
+
+	/** Also the repeat count: "For input string" is no message for a user. */
+	@Override
+	@ValueConverter(rule = "INT")
+	public IValueConverter<Integer> INT() {
+		return checkedInt();
+	}
+
+	private static IValueConverter<Integer> checkedInt() {
 		return new IValueConverter<>() {
 			@Override
 			public Integer toValue(String string, INode node) {

@@ -2,11 +2,13 @@ package org.robolanes.lanes.scoping;
 
 import java.io.File;
 import java.util.LinkedHashSet;
+import java.util.Set;
 
 import org.eclipse.emf.common.util.URI;
 import org.eclipse.emf.ecore.resource.Resource;
 import org.eclipse.xtext.resource.IResourceDescription;
 import org.eclipse.xtext.scoping.impl.ImportUriGlobalScopeProvider;
+import org.eclipse.xtext.util.IAcceptor;
 import org.eclipse.xtext.util.IResourceScopeCache;
 
 import com.google.inject.Inject;
@@ -14,7 +16,8 @@ import com.google.inject.Inject;
 /**
  * What a sequence sees beyond itself: every robot class in its own folder, plus the files it imports
  * with {@code import "path/to/x.robotclass"} (relative to the sequence). Files of other folders stay
- * out of sight even when an editor or a build has them loaded.
+ * out of sight even when an editor or a build has them loaded. Imports that {@link ImportedFiles}
+ * refuses are never opened (the validator reports them).
  */
 public class LanesGlobalScopeProvider extends ImportUriGlobalScopeProvider {
 
@@ -30,6 +33,16 @@ public class LanesGlobalScopeProvider extends ImportUriGlobalScopeProvider {
 			uris.addAll(robotClassesBeside(resource));
 			return uris;
 		});
+	}
+
+	@Override
+	protected IAcceptor<String> createURICollector(Resource resource, Set<URI> collectInto) {
+		IAcceptor<String> all = super.createURICollector(resource, collectInto);
+		return path -> {
+			if (path != null && ImportedFiles.refusal(resource.getURI(), path) == null) {
+				all.accept(path);
+			}
+		};
 	}
 
 	/** The robot-class files in the resource's folder: those indexed, and for files on disk those in the folder. */

@@ -39,6 +39,7 @@ import org.robolanes.analysis.Exclusions;
 import org.robolanes.analysis.IssueCodes;
 import org.robolanes.analysis.Types;
 import org.robolanes.analysis.VariableAccesses;
+import org.robolanes.lanes.scoping.ImportedFiles;
 import org.robolanes.robotclass.validation.UniqueNames;
 
 import com.google.inject.Inject;
@@ -175,9 +176,13 @@ public class LanesValidator extends AbstractLanesValidator {
 		if (path == null || path.isEmpty()) {
 			return;
 		}
-		URI uri = URI.createURI(path);
 		URI base = anImport.eResource().getURI();
-		URI resolved = base.isHierarchical() && !base.isRelative() && uri.isRelative() ? uri.resolve(base) : uri;
+		String refusal = ImportedFiles.refusal(base, path);
+		if (refusal != null) {
+			error(refusal, anImport, Literals.IMPORT__IMPORT_URI, IssueCodes.UNKNOWN_REFERENCE);
+			return;
+		}
+		URI resolved = ImportedFiles.resolve(base, path);
 		if (!EcoreUtil2.isValidUri(anImport, resolved)) {
 			error("Cannot find '" + path + "'" + (resolved.isFile() ? " (looked for " + resolved.toFileString() + ")" : "")
 					+ ". Import paths are relative to this file.", anImport, Literals.IMPORT__IMPORT_URI, IssueCodes.UNKNOWN_REFERENCE);

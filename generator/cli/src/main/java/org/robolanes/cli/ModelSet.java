@@ -49,10 +49,20 @@ final class ModelSet {
 		URI uri = URI.createFileURI(file.toAbsolutePath().normalize().toString());
 		try {
 			return resourceSet.getResource(uri, true);
+		} catch (StackOverflowError tooDeep) {
+			throw tooComplex(file);
 		} catch (WrappedException unreadable) {
 			Throwable cause = unreadable.getCause() == null ? unreadable : unreadable.getCause();
 			throw new UsageException(file + ": cannot be read (" + cause.getMessage() + ").");
 		}
+	}
+
+	/**
+	 * The languages' input limits keep recursion shallow; should some shape still overflow the stack,
+	 * the user gets a sentence, not a crash.
+	 */
+	private static UsageException tooComplex(Path file) {
+		return new UsageException(file + ": too deeply nested to check; nest its values and chains less deeply.");
 	}
 
 	Resource resource(Path file) {
@@ -65,7 +75,12 @@ final class ModelSet {
 		try (LoggedErrors loggedErrors = LoggedErrors.record()) {
 			resources.forEach((file, resource) -> {
 				IResourceServiceProvider languages = IResourceServiceProvider.Registry.INSTANCE.getResourceServiceProvider(resource.getURI());
-				List<Issue> issues = languages.getResourceValidator().validate(resource, CheckMode.ALL, CancelIndicator.NullImpl);
+				List<Issue> issues;
+				try {
+					issues = languages.getResourceValidator().validate(resource, CheckMode.ALL, CancelIndicator.NullImpl);
+				} catch (StackOverflowError tooDeep) {
+					throw tooComplex(file);
+				}
 				issues.forEach(issue -> diagnostics.add(Diagnostic.of(file.toString(), issue)));
 			});
 			loggedErrors.failIfAny();
