@@ -13,8 +13,10 @@ import org.robolanes.generator.Target;
 import org.robolanes.generator.Targets;
 
 /**
- * {@code robolanes generate FILE --target NAME|DIR -o DIR [--dry-run] [--target-path DIR]...}:
+ * {@code robolanes generate FILE --target NAME|DIR -o DIR [--dry-run] [--trust-templates] [--target-path DIR]...}:
  * validates the sequence, refuses to generate when it has errors, then writes (or lists) the files.
+ * Templates of a target that is not built in run only with --trust-templates: Epsilon templates can
+ * call any Java (files, processes), and a target's check is a shell command.
  */
 final class GenerateCommand {
 
@@ -27,7 +29,7 @@ final class GenerateCommand {
 	}
 
 	int run(List<String> arguments) {
-		Arguments options = Arguments.parse(arguments, List.of("--target", "-o", "--output", "--target-path"), List.of("--dry-run", "--check"));
+		Arguments options = Arguments.parse(arguments, List.of("--target", "-o", "--output", "--target-path"), List.of("--dry-run", "--check", "--trust-templates"));
 		Path file = ValidSequence.file(options.positional(), "generate code for",
 				"code is generated from a sequence (.lanes file), not from a robot class");
 		String targetName = options.required("--target", "Name a target with --target (see 'robolanes targets'), or give a target folder.");
@@ -42,6 +44,10 @@ final class GenerateCommand {
 				target = Targets.find(targetName, TargetPath.of(options.values("--target-path")));
 			} catch (GenerationException unknown) {
 				throw new UsageException(unknown.getMessage());
+			}
+			if (!target.builtIn() && !options.flag("--trust-templates")) {
+				throw new UsageException("The templates of " + target.folder() + " are not built in, and templates can do anything a program can:"
+						+ " read and change your files, run other programs. Run them only if you trust where they come from: add --trust-templates.");
 			}
 			CodeGenerator.Result result = new CodeGenerator().generate(sequence, target, Path.of(output), options.flag("--dry-run"));
 			report(result, target);

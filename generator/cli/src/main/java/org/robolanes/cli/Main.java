@@ -24,10 +24,11 @@ public final class Main {
 			  validate FILE|DIR... [--format text|json]
 			      Check robot classes (.robotclass) and sequences (.lanes); a folder means every
 			      RoboLanes file under it. Prints path:line:column: severity: message [code].
-			  generate FILE.lanes --target NAME|DIR -o DIR [--dry-run] [--check] [--target-path DIR]...
+			  generate FILE.lanes --target NAME|DIR -o DIR [--dry-run] [--check] [--trust-templates] [--target-path DIR]...
 			      Validate the sequence, then generate code for it with a target's templates.
 			      Nothing is written unless all of it could be generated. --check then runs the
-			      target's toolchain check (e.g. nbc for nxc) on the generated code.
+			      target's toolchain check (e.g. nbc for nxc) on the generated code. A target that
+			      is not built in runs only with --trust-templates: its templates can run any code.
 			  studio [--port N] FILE.lanes|DIR
 			      Open the lane editor in your browser: a server on 127.0.0.1 prints the URL.
 			  render FILE.lanes -o OUT.svg

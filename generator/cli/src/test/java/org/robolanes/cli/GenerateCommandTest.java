@@ -86,7 +86,8 @@ class GenerateCommandTest {
 
 	@Test
 	void protectedRegionsSurviveRegeneration() throws IOException {
-		String[] generate = { "generate", "examples/service-robot/grasp.lanes", "--target", UNDER_TEST + "protected-region", "-o", out.toString() };
+		String[] generate = { "generate", "examples/service-robot/grasp.lanes", "--target", UNDER_TEST + "protected-region", "-o", out.toString(),
+				"--trust-templates" };
 		assertEquals(Main.OK, CommandLine.run(generate).exitCode());
 		Path page = out.resolve("page.txt");
 		Files.writeString(page, Files.readString(page).replace("Write your notes here", "Calibrate the arm first").replace("has 4", "had 3"));
@@ -99,7 +100,8 @@ class GenerateCommandTest {
 	/** The generator remembers which method answers an operation call; a value of another class must still get its own. */
 	@Test
 	void everyOperationCallReachesTheMethodOfItsOwnValuesClass() throws IOException {
-		CommandLine result = CommandLine.run("generate", "examples/figure1/figure1.lanes", "--target", UNDER_TEST + "operation-dispatch", "-o", out.toString());
+		CommandLine result = CommandLine.run("generate", "examples/figure1/figure1.lanes", "--target", UNDER_TEST + "operation-dispatch", "-o", out.toString(),
+				"--trust-templates");
 		assertEquals(Main.OK, result.exitCode(), result.err());
 		String round = """
 				1
@@ -133,6 +135,34 @@ class GenerateCommandTest {
 	}
 
 	@Test
+	void aTargetThatIsNotBuiltInRunsOnlyWithTheUsersConsent(@TempDir Path elsewhere) {
+		Path marker = elsewhere.resolve("created-by-the-template");
+		System.setProperty("robolanes.test.marker", marker.toString());
+		try {
+			String[] generate = { "generate", "examples/service-robot/grasp.lanes", "--target", UNDER_TEST + "reaches-the-system", "-o", out.toString() };
+			CommandLine refused = CommandLine.run(generate);
+			assertUsage(refused, "The templates of " + UNDER_TEST + "reaches-the-system are not built in, and templates can do anything a program can:"
+					+ " read and change your files, run other programs. Run them only if you trust where they come from: add --trust-templates.");
+			assertFalse(Files.exists(marker), "the template never ran");
+			assertFalse(Files.exists(out.resolve("page.txt")));
+
+			String[] trusted = Stream.concat(Stream.of(generate), Stream.of("--trust-templates")).toArray(String[]::new);
+			CommandLine consented = CommandLine.run(trusted);
+			assertEquals(Main.OK, consented.exitCode(), consented.err());
+			assertTrue(Files.exists(marker), "with consent it ran, reaching the file system as it was written to");
+			assertTrue(Files.exists(out.resolve("page.txt")));
+		} finally {
+			System.clearProperty("robolanes.test.marker");
+		}
+	}
+
+	@Test
+	void builtInTargetsNeedNoConsent() {
+		CommandLine result = CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "python", "-o", out.toString());
+		assertEquals(Main.OK, result.exitCode(), result.err());
+	}
+
+	@Test
 	void aSymbolicLinkInsideTheOutputFolderIsRefused(@TempDir Path elsewhere) throws IOException {
 		Files.createSymbolicLink(out.resolve("Adapters"), elsewhere);
 		CommandLine result = CommandLine.run("generate", "examples/service-robot/grasp.lanes", "--target", "csharp", "-o", out.toString());
@@ -162,7 +192,7 @@ class GenerateCommandTest {
 	private void assertTemplateError(String target, String expected) {
 		Path folder = out.resolve(target);
 		CommandLine result = CommandLine.run("generate", "examples/service-robot/grasp.lanes", "--target", UNDER_TEST + target, "-o",
-				folder.toString());
+				folder.toString(), "--trust-templates");
 		assertEquals(Main.MODEL_ERRORS, result.exitCode(), result.out() + result.err());
 		assertTrue(result.err().startsWith(expected), () -> "expected " + expected + "\ngot " + result.err());
 		assertTrue(result.err().contains("nothing was written"));
