@@ -56,7 +56,7 @@ public final class TemplateHelpers {
 		Map<Action, List<Action>> successors = new IdentityHashMap<>();
 		PriorityQueue<Action> ready = new PriorityQueue<>(Comparator.comparingInt(position::get));
 		for (Action action : actions) {
-			Set<Action> predecessors = predecessors(action);
+			List<Action> predecessors = predecessors(action);
 			waiting.put(action, predecessors.size());
 			predecessors.forEach(p -> successors.computeIfAbsent(p, k -> new ArrayList<>()).add(action));
 			if (predecessors.isEmpty()) {
@@ -79,9 +79,13 @@ public final class TemplateHelpers {
 		return order;
 	}
 
-	/** The distinct predecessors of an action, in the order its {@code after} lists them. */
-	public Set<Action> predecessors(Action action) {
-		return new LinkedHashSet<>(action.getAfter());
+	/**
+	 * The distinct predecessors of an action, in the order its {@code after} lists them. A list, not
+	 * a set: EOL turns a Java set into one of its own, ordered by identity hash, which made generated
+	 * code differ from run to run.
+	 */
+	public List<Action> predecessors(Action action) {
+		return List.copyOf(new LinkedHashSet<>(action.getAfter()));
 	}
 
 	/** How often the graph runs: 1 without {@code repeat}, N for {@code repeat N times}, -1 for ever. */

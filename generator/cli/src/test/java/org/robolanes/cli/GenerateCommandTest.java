@@ -58,6 +58,19 @@ class GenerateCommandTest {
 	}
 
 	@Test
+	void generatingAgainInTheSameProcessGivesTheSameFiles() throws IOException {
+		for (String run : List.of("first", "second", "third")) {
+			assertEquals(Main.OK, CommandLine.run("generate", "examples/service-robot/grasp.lanes", "--target", "csharp", "-o", out.resolve(run).toString()).exitCode());
+		}
+		for (String file : List.of("GraspCup.Sequence.g.cs", "GraspCup.Actions/reach.g.cs")) {
+			String first = Files.readString(out.resolve("first").resolve(file));
+			assertTrue(first.contains("reach: LeftArm.MoveManipulator, after approach, open") || !file.endsWith("reach.g.cs"), first);
+			assertEquals(first, Files.readString(out.resolve("second").resolve(file)), file);
+			assertEquals(first, Files.readString(out.resolve("third").resolve(file)), file);
+		}
+	}
+
+	@Test
 	void aDryRunListsButWritesNothing() {
 		CommandLine result = CommandLine.run("generate", "examples/service-robot/grasp.lanes", "--target", "python", "-o",
 				out.resolve("dry").toString(), "--dry-run");
