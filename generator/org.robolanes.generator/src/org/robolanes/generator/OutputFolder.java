@@ -16,6 +16,7 @@ import java.util.stream.Stream;
 
 import org.robolanes.generator.OutputPlan.Change;
 import org.robolanes.generator.OutputPlan.PlannedFile;
+import org.robolanes.util.WritePause;
 
 /**
  * Commits a plan to its output folder without ever leaving a half-written file: everything is
@@ -54,6 +55,7 @@ final class OutputFolder {
 				Path staged = staging.resolve(file.path());
 				Files.createDirectories(staged.getParent());
 				Files.writeString(staged, file.content(), StandardCharsets.UTF_8);
+				WritePause.here();
 			}
 		} catch (IOException e) {
 			deleteTree(staging);
@@ -66,6 +68,7 @@ final class OutputFolder {
 				Files.createDirectories(target.getParent());
 				Files.move(staging.resolve(file.path()), target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
 				moved.add(file.path());
+				WritePause.here();
 			}
 		} catch (IOException e) {
 			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Moving the generated files into " + folder + " failed at " + e.getMessage() + " after "

@@ -10,6 +10,8 @@ import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.PosixFileAttributeView;
 import java.util.UUID;
 
+import org.robolanes.util.WritePause;
+
 /**
  * Writes a file so that it is never seen half-written: the text goes to a temporary file beside it,
  * which then replaces the file in one atomic rename. A crash leaves either the old file or the new
@@ -21,7 +23,19 @@ public final class AtomicFile {
 	private AtomicFile() {
 	}
 
+	/** What runs at the last moment before the new text replaces the file. */
+	@FunctionalInterface
+	public interface LastLook {
+		void beforeReplacing() throws IOException;
+	}
+
 	public static void write(Path file, String text) throws IOException {
+		write(file, text, () -> {
+		});
+	}
+
+	/** Writes as {@link #write(Path, String)}, running {@code lastLook} once the text is on disk, just before the rename. */
+	public static void write(Path file, String text, LastLook lastLook) throws IOException {
 		Path folder = file.toAbsolutePath().getParent();
 		Path temporary = folder.resolve("." + file.getFileName() + "." + UUID.randomUUID() + ".tmp");
 		try {
@@ -30,6 +44,8 @@ public final class AtomicFile {
 			if (permissions != null && Files.exists(file)) {
 				permissions.setPermissions(Files.getPosixFilePermissions(file));
 			}
+			WritePause.here();
+			lastLook.beforeReplacing();
 			try {
 				Files.move(temporary, file, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
 			} catch (AtomicMoveNotSupportedException unsupported) {

@@ -5,6 +5,8 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
 import java.util.List;
 
 import org.eclipse.emf.common.util.URI;
@@ -16,6 +18,7 @@ import org.eclipse.xtext.validation.CheckMode;
 import org.eclipse.xtext.validation.IResourceValidator;
 import org.eclipse.xtext.validation.Issue;
 import org.robolanes.Sequence;
+import org.robolanes.studio.files.AtomicFile;
 
 /**
  * The .lanes file a diagram edits. Its text is the truth: every edit replaces the text (a whole new
@@ -24,6 +27,8 @@ import org.robolanes.Sequence;
  * last read or written is remembered, to notice when someone else changes it.
  */
 public final class LanesDocument {
+
+	private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss-SSS");
 
 	private final Path file;
 	private final XtextResource resource;
@@ -94,6 +99,24 @@ public final class LanesDocument {
 
 	public String diskText() throws IOException {
 		return Files.readString(file, StandardCharsets.UTF_8);
+	}
+
+	/**
+	 * Writes the text to the file atomically. If someone else changed the file since it was read or
+	 * last saved here, their version is first kept beside it ({@code x.lanes.on-disk-<time>}, returned;
+	 * null if nothing needed keeping). That check runs at the last moment, once the new text is on disk
+	 * and just before it replaces the file, so that a write racing the save is kept too.
+	 */
+	public Path save() throws IOException {
+		Path[] kept = { null };
+		AtomicFile.write(file, text, () -> {
+			if (changedOnDisk()) {
+				kept[0] = file.resolveSibling(file.getFileName() + ".on-disk-" + LocalDateTime.now().format(STAMP));
+				AtomicFile.write(kept[0], diskText());
+			}
+		});
+		markSaved(text);
+		return kept[0];
 	}
 
 	/** Records that the file now holds {@code written} (after a save or a reload). */

@@ -2,8 +2,6 @@ package org.robolanes.studio.model;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import java.time.LocalDateTime;
-import java.time.format.DateTimeFormatter;
 
 import org.eclipse.glsp.server.actions.ActionDispatcher;
 import org.eclipse.glsp.server.actions.MessageAction;
@@ -14,7 +12,6 @@ import org.eclipse.glsp.server.types.GLSPServerException;
 import org.eclipse.glsp.server.types.Severity;
 import org.eclipse.glsp.server.utils.ClientOptionsUtil;
 import org.eclipse.xtext.resource.XtextResourceSet;
-import org.robolanes.studio.files.AtomicFile;
 import org.robolanes.studio.launch.StudioWorkspace;
 
 import com.google.inject.Inject;
@@ -25,8 +22,6 @@ import com.google.inject.Inject;
  * kept beside it ({@code x.lanes.on-disk-<time>}), so neither version is lost.
  */
 public class LanesSourceModelStorage implements SourceModelStorage {
-
-	private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss");
 
 	@Inject
 	private LanesModelState state;
@@ -53,14 +48,11 @@ public class LanesSourceModelStorage implements SourceModelStorage {
 	public void saveSourceModel(SaveModelAction action) {
 		LanesDocument document = state.document();
 		try {
-			if (document.changedOnDisk()) {
-				Path kept = document.file().resolveSibling(document.file().getFileName() + ".on-disk-" + LocalDateTime.now().format(STAMP));
-				AtomicFile.write(kept, document.diskText());
+			Path kept = document.save();
+			if (kept != null) {
 				dispatcher.dispatch(new MessageAction(Severity.WARNING, document.file().getFileName()
 						+ " had changed on disk: that version is kept as " + kept.getFileName() + ", and yours was saved."));
 			}
-			AtomicFile.write(document.file(), document.text());
-			document.markSaved(document.text());
 		} catch (IOException failed) {
 			throw new GLSPServerException("Could not save " + document.file() + ": " + failed.getMessage() + ". Nothing was changed on disk.",
 					failed);
