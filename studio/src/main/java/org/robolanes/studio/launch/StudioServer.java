@@ -23,8 +23,8 @@ import jakarta.websocket.server.ServerEndpointConfig;
 /**
  * {@code robolanes studio}: the lane editor, served on 127.0.0.1 only. One URL serves the browser
  * client (from this jar), the file list of the workspace and the GLSP websocket. The websocket and
- * the file list need the session's random token, which only the printed URL carries, and the
- * websocket accepts connections from the editor's own origin only.
+ * the file list need the session's random token, which only the printed URL carries; every request
+ * must name this server as its host, and a browser's request must come from the editor's own origin.
  */
 public final class StudioServer {
 
@@ -60,7 +60,7 @@ public final class StudioServer {
 					.configurator(new SameOriginConfigurator(this::createSessionInjector, allowedOrigins(connector))).build();
 			container.addEndpoint(endpoint);
 		});
-		server.setHandler(new TokenGuard(context, token, List.of(WEBSOCKET_PATH, "/api/")));
+		server.setHandler(new SessionGuard(context, token, List.of(WEBSOCKET_PATH, "/api/"), allowedOrigins(connector)::contains));
 		server.start();
 		int actualPort = connector.getLocalPort();
 		String file = workspace.singleFile();

@@ -36,9 +36,10 @@ public final class StudioWorkspace {
 			return List.of(singleFile.toString());
 		}
 		try (Stream<Path> files = Files.walk(realRoot)) {
+			// Only what resolve() opens: a link to a file outside is not listed either.
 			return files.filter(f -> f.toString().endsWith(".lanes") && Files.isRegularFile(f))
 					.filter(f -> !realRoot.relativize(f).toString().contains("/node_modules/") && !realRoot.relativize(f).startsWith("target"))
-					.map(f -> realRoot.relativize(f).toString().replace('\\', '/')).sorted().toList();
+					.map(f -> realRoot.relativize(f).toString().replace('\\', '/')).filter(name -> resolve(name).isPresent()).sorted().toList();
 		}
 	}
 
