@@ -58,6 +58,11 @@
     <dependency><groupId>org.eclipse.epsilon</groupId><artifactId>org.eclipse.epsilon.emc.emf</artifactId><version>${epsilon.version}</version></dependency>
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version><scope>test</scope></dependency>
+    <!-- Its POM asks for JUnit 5.9 / Platform 1.9: take JUnit from junit-jupiter above, or discovery fails. -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><version>0.30.0</version><scope>test</scope>
+      <exclusions><exclusion><groupId>org.junit.jupiter</groupId><artifactId>*</artifactId></exclusion><exclusion><groupId>org.junit.platform</groupId><artifactId>*</artifactId></exclusion></exclusions>
+    </dependency>
     <dependency><groupId>com.google.code.gson</groupId><artifactId>gson</artifactId></dependency>
   </dependencies>
 
@@ -74,7 +79,33 @@
         <configuration>
           <!-- Tests run the tool on the shipped examples, relative to the repository root. -->
           <workingDirectory>${maven.multiModuleProjectDirectory}</workingDirectory>
+          <!-- LanguagesFuzzTest fuzzes (for its maxDuration) rather than only replaying its inputs; bench/fuzz runs it longer. -->
+          <environmentVariables><JAZZER_FUZZ>1</JAZZER_FUZZ></environmentVariables>
+          <systemPropertyVariables><jazzer.instrumentation_includes>org.robolanes.**</jazzer.instrumentation_includes></systemPropertyVariables>
         </configuration>
+      </plugin>
+      <plugin>
+        <!-- The fuzz test's seeds are the shipped examples, flat in the folder Jazzer reads its inputs from. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-resources-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>fuzz-seeds</id>
+            <phase>process-test-resources</phase>
+            <goals><goal>copy-resources</goal></goals>
+            <configuration>
+              <outputDirectory>${project.build.testOutputDirectory}/org/robolanes/cli/LanguagesFuzzTestInputs/parseLinkValidate</outputDirectory>
+              <resources>
+                <resource><directory>${maven.multiModuleProjectDirectory}/examples/broken</directory><includes><include>*.lanes</include><include>*.robotclass</include></includes></resource>
+                <resource><directory>${maven.multiModuleProjectDirectory}/examples/figure1</directory></resource>
+                <resource><directory>${maven.multiModuleProjectDirectory}/examples/imports</directory></resource>
+                <resource><directory>${maven.multiModuleProjectDirectory}/examples/lego-nxt</directory></resource>
+                <resource><directory>${maven.multiModuleProjectDirectory}/examples/service-robot</directory></resource>
+                <resource><directory>${maven.multiModuleProjectDirectory}/examples/vacuum</directory></resource>
+              </resources>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

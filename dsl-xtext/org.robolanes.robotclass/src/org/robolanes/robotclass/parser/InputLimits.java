@@ -19,7 +19,7 @@ import org.robolanes.analysis.IssueCodes;
  */
 public final class InputLimits {
 
-	public static final int MAX_CHARACTERS = 1_000_000;
+	public static final int MAX_CHARACTERS = 16_000_000;
 	public static final int MAX_NESTING = 64;
 	public static final int MAX_CHAIN = 64;
 	public static final int MAX_NAME = 255;

@@ -78,8 +78,9 @@ class HostileInputTest {
 	void enormousNamesAndFilesAreRefused() throws IOException {
 		Path name = write("name.lanes", "sequence " + "S".repeat(300) + " for ServiceRobot {\n}\n");
 		assertRefusedEverywhere(name, name + ":1:10: error: This name has 300 characters; names have at most 255. [syntax-error]");
-		Path huge = write("huge.lanes", "sequence S for ServiceRobot {\n" + "// padding\n".repeat(100_000) + "}\n");
-		assertRefusedEverywhere(huge, huge + ":1:1: error: This file has 1100032 characters; RoboLanes reads files of at most 1000000 characters. [syntax-error]");
+		// 16 million characters hold about 180,000 actions (bench/validate reads 100,000 in 8.8 MB).
+		Path huge = write("huge.lanes", "sequence S for ServiceRobot {\n" + "// padding\n".repeat(1_500_000) + "}\n");
+		assertRefusedEverywhere(huge, huge + ":1:1: error: This file has 16500032 characters; RoboLanes reads files of at most 16000000 characters. [syntax-error]");
 	}
 
 	@Test
