@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
@@ -45,10 +46,8 @@ final class OutputFolder {
 			staging = Files.createTempDirectory(folder, OutputPlan.STAGING_PREFIX);
 		} catch (FileAlreadyExistsException notAFolder) {
 			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, folder + " exists and is not a folder; choose another output folder.");
-		} catch (AccessDeniedException denied) {
-			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Cannot write to " + folder + ": permission denied.");
 		} catch (IOException e) {
-			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Cannot write to " + folder + ": " + e.getMessage());
+			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Cannot write to " + folder + ": " + why(e) + "; choose an output folder you can write to.");
 		}
 		try {
 			for (PlannedFile file : writes) {
@@ -76,6 +75,20 @@ final class OutputFolder {
 		} finally {
 			deleteTree(staging);
 		}
+	}
+
+	/** The reason of a failed write in words, without the path the message already names. */
+	private static String why(IOException e) {
+		if (e instanceof AccessDeniedException) {
+			return "permission denied";
+		}
+		if (e instanceof NoSuchFileException) {
+			return "the folder cannot be created there";
+		}
+		if (e instanceof FileSystemException failed && failed.getReason() != null) {
+			return failed.getReason().toLowerCase(java.util.Locale.ROOT);
+		}
+		return String.valueOf(e.getMessage());
 	}
 
 	/** Refuses a path whose folders (or the file itself) are symbolic links inside the output folder. */

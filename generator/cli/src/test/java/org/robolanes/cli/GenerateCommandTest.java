@@ -3,10 +3,12 @@ package org.robolanes.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
 import java.util.List;
 import java.util.stream.Stream;
 
@@ -200,6 +202,20 @@ class GenerateCommandTest {
 		Path file = Files.writeString(out.resolve("a-file"), "");
 		assertUsage(CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "nxc", "-o", file.toString()),
 				"exists and is not a folder");
+	}
+
+	@Test
+	void anOutputFolderThatCannotBeCreatedOrWrittenIsNamedWithTheReason() throws IOException {
+		assertUsage(CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "python", "-o", "/proc/robolanes-out"),
+				"Cannot write to /proc/robolanes-out: the folder cannot be created there; choose an output folder you can write to.");
+		assertUsage(CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "python", "-o", "/dev/null/out"),
+				"Cannot write to /dev/null/out: not a directory; choose an output folder you can write to.");
+		// The permission check itself cannot be seen as root, who may write anywhere.
+		assumeFalse("root".equals(System.getProperty("user.name")));
+		Path readOnly = Files.createDirectories(out.resolve("read-only"));
+		Files.setPosixFilePermissions(readOnly, PosixFilePermissions.fromString("r-xr-xr-x"));
+		assertUsage(CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "python", "-o", readOnly.toString()),
+				"Cannot write to " + readOnly + ": permission denied; choose an output folder you can write to.");
 	}
 
 	private void assertTemplateError(String target, String expected) {
