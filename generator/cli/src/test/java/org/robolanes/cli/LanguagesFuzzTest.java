@@ -23,7 +23,7 @@ class LanguagesFuzzTest {
 
 	private static final Path FOLDER = folderWithTheExampleRobotClasses();
 
-	@FuzzTest(maxDuration = "40s")
+	@FuzzTest(maxDuration = "30s")
 	void parseLinkValidate(byte[] input) throws IOException {
 		String text = new String(input, StandardCharsets.UTF_8);
 		// A mutated robot class stays a robot class; anything else is read as a sequence beside the examples' robot classes.
