@@ -3,11 +3,13 @@ package org.robolanes.lanes;
 import org.eclipse.xtext.conversion.IValueConverterService;
 import org.eclipse.xtext.linking.impl.LinkingDiagnosticMessageProvider;
 import org.eclipse.xtext.parser.IParser;
+import org.eclipse.xtext.validation.IDiagnosticConverter;
 import org.eclipse.xtext.parser.antlr.ISyntaxErrorMessageProvider;
 import org.eclipse.xtext.scoping.IGlobalScopeProvider;
 import org.robolanes.lanes.conversion.LanesValueConverters;
 import org.robolanes.lanes.parser.BoundedLanesParser;
 import org.robolanes.lanes.scoping.LanesGlobalScopeProvider;
+import org.robolanes.robotclass.diagnostics.RoboLanesDiagnosticConverter;
 import org.robolanes.robotclass.diagnostics.RoboLanesLinkingDiagnosticMessageProvider;
 import org.robolanes.robotclass.diagnostics.RoboLanesSyntaxErrorMessageProvider;
 
@@ -31,6 +33,10 @@ public class LanesRuntimeModule extends AbstractLanesRuntimeModule {
 
 	public Class<? extends LinkingDiagnosticMessageProvider> bindLinkingDiagnosticMessageProvider() {
 		return RoboLanesLinkingDiagnosticMessageProvider.class;
+	}
+
+	public Class<? extends IDiagnosticConverter> bindIDiagnosticConverter() {
+		return RoboLanesDiagnosticConverter.class;
 	}
 
 	public Class<? extends ISyntaxErrorMessageProvider> bindISyntaxErrorMessageProvider() {

@@ -3,8 +3,10 @@ package org.robolanes.robotclass;
 import org.eclipse.xtext.conversion.IValueConverterService;
 import org.eclipse.xtext.linking.impl.LinkingDiagnosticMessageProvider;
 import org.eclipse.xtext.parser.IParser;
+import org.eclipse.xtext.validation.IDiagnosticConverter;
 import org.eclipse.xtext.parser.antlr.ISyntaxErrorMessageProvider;
 import org.robolanes.robotclass.conversion.DurationValueConverters;
+import org.robolanes.robotclass.diagnostics.RoboLanesDiagnosticConverter;
 import org.robolanes.robotclass.diagnostics.RoboLanesLinkingDiagnosticMessageProvider;
 import org.robolanes.robotclass.diagnostics.RoboLanesSyntaxErrorMessageProvider;
 import org.robolanes.robotclass.parser.BoundedRobotClassParser;
@@ -14,6 +16,10 @@ public class RobotClassRuntimeModule extends AbstractRobotClassRuntimeModule {
 
 	public Class<? extends LinkingDiagnosticMessageProvider> bindLinkingDiagnosticMessageProvider() {
 		return RoboLanesLinkingDiagnosticMessageProvider.class;
+	}
+
+	public Class<? extends IDiagnosticConverter> bindIDiagnosticConverter() {
+		return RoboLanesDiagnosticConverter.class;
 	}
 
 	public Class<? extends ISyntaxErrorMessageProvider> bindISyntaxErrorMessageProvider() {

@@ -92,6 +92,17 @@ class HostileInputTest {
 				+ "2 errors, 0 warnings, 0 infos in 1 file.\n", result.out());
 	}
 
+	/** Found by LanguagesFuzzTest: Xtext read past the text for a syntax error at the end of a file ending in a lone CR. */
+	@Test
+	void aSyntaxErrorAtTheEndOfAFileEndingInACarriageReturnIsReported() throws IOException {
+		Path sequence = write("cr.lanes", "sequence S for ServiceRobot {\r");
+		assertRefusedEverywhere(sequence, sequence + ":1:30: error: mismatched input 'the end of the file' expecting '}' [syntax-error]");
+		Path robotClass = write("cr.robotclass", "robot class R\rresource A {\r");
+		CommandLine validate = CommandLine.run("validate", robotClass.toString());
+		assertEquals(Main.MODEL_ERRORS, validate.exitCode(), validate.err());
+		assertEquals("", validate.err());
+	}
+
 	@Test
 	void longDependencyChainsAndAfterListsAreCheckedSimulatedAndGenerated() throws IOException {
 		int actions = 2000;

@@ -1,9 +1,6 @@
 package org.robolanes.cli;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.OutputStream;
-import java.io.PrintStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -37,13 +34,11 @@ class LanguagesFuzzTest {
 
 	/** The tool's exit code; an internal error is a finding. */
 	private static int run(String... arguments) {
-		ByteArrayOutputStream err = new ByteArrayOutputStream();
-		int code = new Main(new PrintStream(OutputStream.nullOutputStream(), true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8))
-				.run(arguments);
-		if (code == Main.INTERNAL) {
-			throw new AssertionError("robolanes " + String.join(" ", arguments) + ": " + err.toString(StandardCharsets.UTF_8));
+		CommandLine result = CommandLine.run(arguments);
+		if (result.exitCode() == Main.INTERNAL) {
+			throw new AssertionError("robolanes " + String.join(" ", arguments) + ": " + result.err());
 		}
-		return code;
+		return result.exitCode();
 	}
 
 	private static Path folderWithTheExampleRobotClasses() {
