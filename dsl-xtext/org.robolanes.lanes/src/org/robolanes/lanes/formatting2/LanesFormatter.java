@@ -15,6 +15,7 @@ import org.robolanes.Sequence;
 import org.robolanes.StructLiteral;
 import org.robolanes.Variable;
 import org.robolanes.robotclass.formatting2.DurationLayout;
+import org.robolanes.robotclass.formatting2.ParenthesesLayout;
 import org.robolanes.robotclass.formatting2.Indentation;
 
 /**
@@ -68,13 +69,7 @@ public class LanesFormatter extends AbstractJavaFormatter {
 		if (colon != null && !ALIGNMENT.matcher(colon.getNextHiddenRegion().getText()).matches()) {
 			doc.append(colon, space -> space.oneSpace());
 		}
-		doc.prepend(regions.keyword("("), space -> space.noSpace());
-		doc.append(regions.keyword("("), space -> space.noSpace());
-		doc.prepend(regions.keyword(")"), space -> space.noSpace());
-		for (ISemanticRegion comma : regions.keywords(",")) {
-			doc.prepend(comma, space -> space.noSpace());
-			doc.append(comma, space -> space.oneSpace());
-		}
+		ParenthesesLayout.apply(regions, doc);
 		doc.surround(regions.keyword("->"), space -> space.oneSpace());
 		doc.surround(regions.keyword("duration"), space -> space.oneSpace());
 		doc.format(action.getDuration());

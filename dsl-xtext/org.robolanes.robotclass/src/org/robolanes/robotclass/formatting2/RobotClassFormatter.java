@@ -59,13 +59,7 @@ public class RobotClassFormatter extends AbstractJavaFormatter {
 	protected void format(ActionDefinition action, IFormattableDocument doc) {
 		var regions = regionFor(action);
 		doc.append(regions.keyword("action"), space -> space.oneSpace());
-		doc.prepend(regions.keyword("("), space -> space.noSpace());
-		doc.append(regions.keyword("("), space -> space.noSpace());
-		doc.prepend(regions.keyword(")"), space -> space.noSpace());
-		for (ISemanticRegion comma : regions.keywords(",")) {
-			doc.prepend(comma, space -> space.noSpace());
-			doc.append(comma, space -> space.oneSpace());
-		}
+		ParenthesesLayout.apply(regions, doc);
 		action.getParameters().forEach(doc::format);
 		typed(regions.keyword(":"), doc);
 		doc.surround(regions.keyword("duration"), space -> space.oneSpace());
