@@ -118,7 +118,12 @@ final class Workbench {
 	/** Saves a picture of the workbench window to the screenshot folder (kept as a test artifact). */
 	static Path screenshot(String name) throws IOException {
 		Shell shell = PlatformUI.getWorkbench().getActiveWorkbenchWindow().getShell();
-		waitUntil("the window to be drawn", () -> !display().readAndDispatch());
+		// Let the window paint what is pending, for a few seconds at most: a view that keeps posting
+		// events (the Problems view on a slow machine) must not fail a test over its picture.
+		long deadline = System.nanoTime() + Duration.ofSeconds(3).toNanos();
+		while (display().readAndDispatch() && System.nanoTime() < deadline) {
+			// paint
+		}
 		Rectangle bounds = shell.getBounds();
 		Image image = new Image(display(), bounds.width, bounds.height);
 		GC gc = new GC(display());
