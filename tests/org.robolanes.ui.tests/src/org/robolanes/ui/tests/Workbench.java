@@ -69,8 +69,17 @@ final class Workbench {
 			Thread.currentThread().interrupt();
 			fail("Interrupted while waiting for the build");
 		}
-		while (display().readAndDispatch()) {
-			// drain what the build left for the UI
+		drainEvents(); // what the build left for the UI
+	}
+
+	/**
+	 * Handles the events already queued, for a few seconds at most: a view that keeps posting events
+	 * (the Problems view on a slow machine) must neither stall a test nor fail it over a picture.
+	 */
+	static void drainEvents() {
+		long deadline = System.nanoTime() + Duration.ofSeconds(3).toNanos();
+		while (display().readAndDispatch() && System.nanoTime() < deadline) {
+			// handled
 		}
 	}
 
@@ -118,12 +127,7 @@ final class Workbench {
 	/** Saves a picture of the workbench window to the screenshot folder (kept as a test artifact). */
 	static Path screenshot(String name) throws IOException {
 		Shell shell = PlatformUI.getWorkbench().getActiveWorkbenchWindow().getShell();
-		// Let the window paint what is pending, for a few seconds at most: a view that keeps posting
-		// events (the Problems view on a slow machine) must not fail a test over its picture.
-		long deadline = System.nanoTime() + Duration.ofSeconds(3).toNanos();
-		while (display().readAndDispatch() && System.nanoTime() < deadline) {
-			// paint
-		}
+		drainEvents(); // let the window paint what is pending
 		Rectangle bounds = shell.getBounds();
 		Image image = new Image(display(), bounds.width, bounds.height);
 		GC gc = new GC(display());
