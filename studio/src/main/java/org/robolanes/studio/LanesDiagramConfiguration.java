@@ -34,6 +34,8 @@ public class LanesDiagramConfiguration extends BaseDiagramConfiguration {
 		mappings.put(LanesModelTypes.ACTION, GraphPackage.Literals.GNODE);
 		mappings.put(LanesModelTypes.ACTION_NAME, GraphPackage.Literals.GLABEL);
 		mappings.put(LanesModelTypes.ACTION_CALL, GraphPackage.Literals.GLABEL);
+		mappings.put(LanesModelTypes.ACTION_DURATION, GraphPackage.Literals.GLABEL);
+		mappings.put(LanesModelTypes.TIMING, GraphPackage.Literals.GLABEL);
 		mappings.put(LanesModelTypes.DEPENDENCY, GraphPackage.Literals.GEDGE);
 		return mappings;
 	}
