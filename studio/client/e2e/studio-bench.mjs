@@ -11,14 +11,29 @@ try {
     for (let run = 0; run < 3; run++) {
         await page?.close();
         page = await browser.newPage({ viewport: { width: 1600, height: 900 } });
+        // When the live markers of the last edit arrived (they follow the diagram, from the same server thread).
+        await page.addInitScript(() => {
+            const Socket = window.WebSocket;
+            window.WebSocket = class extends Socket {
+                constructor(...args) {
+                    super(...args);
+                    this.addEventListener('message', event => {
+                        if (typeof event.data === 'string' && event.data.includes('"setMarkers"')) {
+                            window.markersArrived = performance.now();
+                        }
+                    });
+                }
+            };
+        });
         await openDiagram(page, studio.url, file);
         // Sprotty draws only what is inside the viewport: the first screen is there when its actions are.
         await page.waitForFunction(selector => document.querySelectorAll(selector).length > 0, actions, { timeout: 60000 });
         firstPaints.push(await page.evaluate(() => performance.now()));
     }
-    // Delete an action, then undo: each is one round trip that re-lays out and redraws the whole diagram.
+    // Delete an action, then undo: each is one round trip that re-lays out the whole diagram. Each edit
+    // starts once the server is idle again (the markers of the one before arrived), as a user's would.
     const onScreen = (await page.locator(actions).first().getAttribute('id')).replace('sprotty_', '');
-    const roundTrips = await page.evaluate(async ([deleted, rounds]) => {
+    const { times: roundTrips, markers } = await page.evaluate(async ([deleted, rounds]) => {
         const studio = window.studio;
         const present = () => document.querySelector(`#sprotty [id="sprotty_${deleted}"]`) !== null;
         const until = condition => new Promise((resolve, reject) => {
@@ -35,22 +50,27 @@ try {
             check();
         });
         const times = [];
+        const markers = [];
+        const edit = async (action, shown) => {
+            const start = performance.now();
+            window.markersArrived = undefined;
+            studio.dispatcher.dispatch(action);
+            times.push((await until(shown)) - start);
+            await until(() => window.markersArrived !== undefined);
+            markers.push(window.markersArrived - start);
+        };
         for (let i = 0; i < rounds; i++) {
-            let start = performance.now();
-            studio.dispatcher.dispatch({ kind: 'deleteElement', isOperation: true, elementIds: [deleted] });
-            times.push((await until(() => !present())) - start);
-            start = performance.now();
-            studio.dispatcher.dispatch({ kind: 'glspUndo' });
-            times.push((await until(present)) - start);
+            await edit({ kind: 'deleteElement', isOperation: true, elementIds: [deleted] }, () => !present());
+            await edit({ kind: 'glspUndo' }, present);
         }
-        return times;
+        return { times, markers };
     }, [onScreen, 10]);
     const drawn = `${await page.locator(lanes).count()} lanes and ${await page.locator(actions).count()} of ${size} actions on the first screen`;
     const sorted = values => [...values].sort((a, b) => a - b);
     const median = values => sorted(values)[Math.floor(values.length / 2)];
     console.log(`studio ${size} actions: first paint ${firstPaints.map(t => (t / 1000).toFixed(2)).join(' / ')} s (3 page loads; goal < 2 s), ${drawn}`);
     console.log(`studio ${size} actions: edit round-trip median ${median(roundTrips).toFixed(0)} ms, max ${Math.max(...roundTrips).toFixed(0)} ms `
-        + `over ${roundTrips.length} edits (delete and undo; goal < 100 ms)`);
+        + `over ${roundTrips.length} edits (delete and undo; goal < 100 ms); its markers after ${median(markers).toFixed(0)} ms`);
 } finally {
     await browser.close();
     studio.stop();

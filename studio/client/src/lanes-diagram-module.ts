@@ -5,7 +5,6 @@ import {
     FeatureModule,
     GEdge,
     GGraph,
-    GGraphView,
     GLabel,
     GLabelView,
     GNode,
@@ -27,7 +26,8 @@ import {
 import { ActionForm, MessageBanner } from './action-form';
 import { LaneTypeHintProvider } from './lane-type-hints';
 import { LanesModelTypes } from './lanes-model-types';
-import { DependencyEdgeView, LaneView, VariablesView } from './lanes-views';
+import { configurePatchModelCommand } from './patch-model';
+import { DependencyEdgeView, LaneView, LanesGraphView, VariablesView } from './lanes-views';
 
 /** How the lane diagram's elements are drawn, and the studio's own client services. */
 export const lanesDiagramModule = new FeatureModule(
@@ -40,9 +40,10 @@ export const lanesDiagramModule = new FeatureModule(
         bindAsService(context, TYPES.ISelectionListener, ActionForm);
         bind(MessageBanner).toSelf().inSingletonScope();
         configureActionHandler(context, MessageAction.KIND, MessageBanner);
+        configurePatchModelCommand(context);
 
         configureDefaultModelElements(context);
-        overrideModelElement(context, DefaultTypes.GRAPH, GGraph, GGraphView);
+        overrideModelElement(context, DefaultTypes.GRAPH, GGraph, LanesGraphView);
         // The server lays everything out: nothing is moved by hand.
         configureModelElement(context, LanesModelTypes.VARIABLES, GNode, VariablesView, { disable: [selectFeature, moveFeature] });
         configureModelElement(context, LanesModelTypes.VARIABLES_TITLE, GLabel, GLabelView, { disable: [selectFeature] });

@@ -5,6 +5,7 @@ import java.util.List;
 import org.eclipse.emf.ecore.EObject;
 import org.eclipse.emf.ecore.EReference;
 import org.eclipse.xtext.EcoreUtil2;
+import org.eclipse.xtext.scoping.IGlobalScopeProvider;
 import org.eclipse.xtext.scoping.IScope;
 import org.eclipse.xtext.scoping.Scopes;
 import org.eclipse.xtext.scoping.impl.MapBasedScope;
@@ -35,10 +36,17 @@ public class LanesScopeProvider extends AbstractLanesScopeProvider {
 	@Inject
 	private IResourceScopeCache cache;
 
+	@Inject
+	private IGlobalScopeProvider globalScope;
+
 	@Override
 	public IScope getScope(EObject context, EReference reference) {
+		if (reference == RobolanesPackage.Literals.SEQUENCE__ROBOT_CLASS) {
+			// Never declared in a sequence file: the local scope would first describe every element of it.
+			return globalScope.getScope(context.eResource(), reference, null);
+		}
 		Sequence sequence = EcoreUtil2.getContainerOfType(context, Sequence.class);
-		if (sequence == null || reference == RobolanesPackage.Literals.SEQUENCE__ROBOT_CLASS) {
+		if (sequence == null) {
 			return super.getScope(context, reference);
 		}
 		if (reference == RobolanesPackage.Literals.TYPED_ELEMENT__TYPE) {

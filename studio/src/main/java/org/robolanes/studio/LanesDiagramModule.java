@@ -5,6 +5,7 @@ import org.eclipse.glsp.server.di.DiagramModule;
 import org.eclipse.glsp.server.di.MultiBinding;
 import org.eclipse.glsp.server.diagram.DiagramConfiguration;
 import org.eclipse.glsp.server.features.core.model.GModelFactory;
+import org.eclipse.glsp.server.features.core.model.ModelSubmissionHandler;
 import org.eclipse.glsp.server.features.core.model.SourceModelStorage;
 import org.eclipse.glsp.server.features.directediting.LabelEditValidator;
 import org.eclipse.glsp.server.features.sourcemodelwatcher.SourceModelWatcher;
@@ -28,9 +29,11 @@ import org.robolanes.studio.model.LanesFileWatcher;
 import org.robolanes.studio.model.LanesGModelFactory;
 import org.robolanes.studio.model.LanesLanguage;
 import org.robolanes.studio.model.LanesModelState;
+import org.robolanes.studio.model.LanesModelSubmissionHandler;
 import org.robolanes.studio.model.LanesSourceModelStorage;
 import org.robolanes.studio.provider.LanesToolPaletteItemProvider;
 
+import com.google.inject.Singleton;
 import com.google.inject.name.Names;
 
 /** Wires the lane diagram: the model it shows, how it is drawn and laid out, checked, and edited. */
@@ -48,6 +51,7 @@ public class LanesDiagramModule extends DiagramModule {
 	protected void configureBase() {
 		super.configureBase();
 		bind(StudioWorkspace.class).toInstance(workspace);
+		bind(ModelSubmissionHandler.class).to(LanesModelSubmissionHandler.class).in(Singleton.class);
 		bind(IResourceValidator.class).annotatedWith(Names.named("lanes"))
 				.toProvider(() -> LanesLanguage.injector().getInstance(IResourceValidator.class));
 	}

@@ -1,7 +1,13 @@
 package org.robolanes.studio.model;
 
+import org.eclipse.xtext.parser.antlr.IReferableElementsUnloader;
+import org.eclipse.xtext.util.Modules2;
+import org.robolanes.lanes.LanesRuntimeModule;
+import org.robolanes.lanes.ide.LanesIdeModule;
 import org.robolanes.lanes.ide.LanesIdeSetup;
 
+import com.google.inject.Binder;
+import com.google.inject.Guice;
 import com.google.inject.Injector;
 
 /**
@@ -15,9 +21,22 @@ public final class LanesLanguage {
 	private LanesLanguage() {
 	}
 
+	/**
+	 * Re-parsing a file leaves its old model alone instead of turning every element into a proxy: no
+	 * other file refers to a sequence, and the studio keeps no element across a re-parse.
+	 */
+	private static void bindStudioServices(Binder binder) {
+		binder.bind(IReferableElementsUnloader.class).to(IReferableElementsUnloader.NullUnloader.class);
+	}
+
 	public static synchronized Injector injector() {
 		if (injector == null) {
-			injector = new LanesIdeSetup().createInjectorAndDoEMFRegistration();
+			injector = new LanesIdeSetup() {
+				@Override
+				public Injector createInjector() {
+					return Guice.createInjector(Modules2.mixin(new LanesRuntimeModule(), new LanesIdeModule(), LanesLanguage::bindStudioServices));
+				}
+			}.createInjectorAndDoEMFRegistration();
 		}
 		return injector;
 	}

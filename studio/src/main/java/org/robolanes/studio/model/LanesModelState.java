@@ -4,6 +4,8 @@ import java.util.HashMap;
 import java.util.Map;
 import java.util.Optional;
 
+import org.eclipse.glsp.graph.GModelIndex;
+import org.eclipse.glsp.graph.GModelRoot;
 import org.eclipse.glsp.server.model.DefaultGModelState;
 import org.robolanes.Action;
 
@@ -16,6 +18,25 @@ public class LanesModelState extends DefaultGModelState {
 	private LanesDocument document;
 	private final Map<String, Action> actionsById = new HashMap<>();
 	private final Map<String, Action[]> dependenciesById = new HashMap<>();
+
+	/**
+	 * The element index is made when first asked for (by an operation, or the markers after an
+	 * update), not for every new diagram: GLSP's index adapts every element, which at a thousand
+	 * actions was a sizeable part of the time before the new diagram could go to the client.
+	 */
+	@Override
+	public void updateRoot(GModelRoot newRoot) {
+		setRoot(newRoot);
+		index = null;
+	}
+
+	@Override
+	public GModelIndex getIndex() {
+		if (index == null && currentModel != null) {
+			index = getOrUpdateIndex(currentModel);
+		}
+		return index;
+	}
 
 	public LanesDocument document() {
 		return document;

@@ -11,9 +11,10 @@ import org.eclipse.xtext.ide.serializer.ITextDocumentChange;
 import org.robolanes.Sequence;
 
 /**
- * Turns a change of the sequence model into the new text of its file with Xtext's change
- * serializer: only the changed regions are rewritten (and formatted), so comments and the layout of
- * everything else stay as the user wrote them; references follow renames.
+ * Turns a change of the sequence model into the new text of its file: only the changed regions are
+ * rewritten, so comments and the layout of everything else stay as the user wrote them; references
+ * follow renames. Changes of whole actions (what the diagram does) take the quick way of
+ * {@link ActionLineEditor}; any other goes through Xtext's change serializer.
  */
 public final class SequenceEditor {
 
@@ -25,6 +26,10 @@ public final class SequenceEditor {
 	 * the caller must set the returned text (or the old one) on the document afterwards.
 	 */
 	public static String edit(LanesDocument document, Consumer<Sequence> change) {
+		return ActionLineEditor.edit(document, change).orElseGet(() -> serialized(document, change));
+	}
+
+	private static String serialized(LanesDocument document, Consumer<Sequence> change) {
 		IChangeSerializer serializer = LanesLanguage.injector().getInstance(IChangeSerializer.class);
 		serializer.addModification(document.resource(), resource -> change.accept((Sequence) resource.getContents().get(0)));
 		List<ITextReplacement> replacements = new ArrayList<>();

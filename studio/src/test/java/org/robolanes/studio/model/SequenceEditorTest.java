@@ -1,10 +1,12 @@
 package org.robolanes.studio.model;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.function.Consumer;
 
 import org.eclipse.xtext.resource.XtextResourceSet;
@@ -145,5 +147,57 @@ class SequenceEditorTest {
 			sequence.getActions().add(close);
 		});
 		assertEquals(SEQUENCE.replace("after close\n", "after close\n    close2: Gripper.Close(force = 0.0) after close\n"), text);
+	}
+
+	@Test
+	void deletingAnActionTakesTheCommentOnItsLineAlong() {
+		String text = edit(sequence -> {
+			Action go = action(sequence, "go");
+			action(sequence, "close").getAfter().remove(go);
+			sequence.getActions().remove(go);
+		});
+		assertEquals(SEQUENCE.replace("    go:    Base.MoveTo(target = there) -> arrived // drive first\n", "").replace("after go, open", "after open"), text);
+	}
+
+	@Test
+	void twoNewActionsFollowTheirPredecessorsInOrder() {
+		String text = edit(sequence -> {
+			for (String name : List.of("open2", "open3")) {
+				Action open = RobolanesFactory.eINSTANCE.createAction();
+				open.setName(name);
+				open.setDefinition(action(sequence, "open").getDefinition());
+				sequence.getActions().add(2, open);
+			}
+		});
+		assertEquals(SEQUENCE.replace("open:  Gripper.Open()\n", "open:  Gripper.Open()\n    open3: Gripper.Open()\n    open2: Gripper.Open()\n"), text);
+	}
+
+	@Test
+	void aDependencyAddedToTheLastActionStaysOnItsLine() {
+		String text = edit(sequence -> action(sequence, "back").getAfter().add(action(sequence, "open")));
+		assertEquals(SEQUENCE.replace("after close\n}", "after close, open\n}"), text);
+	}
+
+	@Test
+	void renamingAVariableRenamesItsUses() {
+		String text = edit(sequence -> sequence.getVariables().get(0).setName("start"));
+		assertEquals(SEQUENCE.replace("var home", "var start").replace("target = home", "target = start"), text);
+	}
+
+	@Test
+	void anEditThatChangesNothingLeavesTheTextAsItWas() {
+		assertEquals(SEQUENCE, edit(sequence -> action(sequence, "go").setName("go")));
+	}
+
+	@Test
+	void editsOfWholeActionsNeedNoChangeSerializer() {
+		assertEquals(SEQUENCE.replace("go:    Base", "drive:    Base").replace("after go,", "after drive,"),
+				ActionLineEditor.edit(document, sequence -> action(sequence, "go").setName("drive")).orElseThrow());
+	}
+
+	@Test
+	void otherEditsAreLeftToTheChangeSerializerWithTheModelUntouched() {
+		assertTrue(ActionLineEditor.edit(document, sequence -> sequence.getVariables().get(0).setName("start")).isEmpty());
+		assertEquals("home", document.sequence().getVariables().get(0).getName());
 	}
 }

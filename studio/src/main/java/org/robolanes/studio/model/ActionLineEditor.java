@@ -1,0 +1,191 @@
+package org.robolanes.studio.model;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashSet;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.function.Consumer;
+import java.util.stream.Collectors;
+
+import org.eclipse.emf.common.util.EList;
+import org.eclipse.emf.common.util.EMap;
+import org.eclipse.emf.ecore.EObject;
+import org.eclipse.emf.ecore.change.ChangeDescription;
+import org.eclipse.emf.ecore.change.FeatureChange;
+import org.eclipse.emf.ecore.change.util.ChangeRecorder;
+import org.eclipse.xtext.EcoreUtil2;
+import org.eclipse.xtext.nodemodel.ICompositeNode;
+import org.eclipse.xtext.nodemodel.util.NodeModelUtils;
+import org.eclipse.xtext.resource.SaveOptions;
+import org.eclipse.xtext.serializer.ISerializer;
+import org.robolanes.Action;
+import org.robolanes.RobolanesPackage;
+import org.robolanes.Sequence;
+
+/**
+ * The quick way from a model change to new text, for the changes the diagram makes: ones that add,
+ * remove or change whole actions. Each changed action's text is replaced by what the serializer makes
+ * of it (formatted; it keeps the spaces and comments its node model holds), a removed action loses its line, and
+ * an added one gets a line of its own after its predecessor in the list, indented like it. An action
+ * renamed also rewrites the actions naming it in {@code after}. This costs time in proportion to the
+ * actions changed, where the change serializer snapshots and formats the whole file (a large share of
+ * an edit's time in a sequence of a thousand actions).
+ * <p>
+ * Any other change (a variable, the header, actions reordered, text the serializer would not
+ * reproduce) is undone and reported as empty, for the change serializer to do instead.
+ */
+final class ActionLineEditor {
+
+	private record Replacement(int offset, int end, String text) {
+	}
+
+	/**
+	 * Formatted: the serializer keeps the spaces the node model has around tokens that stay, but would
+	 * also put the line break that ended an action between its last token and one added after it.
+	 */
+	private static final SaveOptions FORMATTED = SaveOptions.newBuilder().format().getOptions();
+
+	private final String text;
+	private final ISerializer serializer;
+	private final List<Replacement> replacements = new ArrayList<>();
+
+	private ActionLineEditor(String text) {
+		this.text = text;
+		this.serializer = LanesLanguage.injector().getInstance(ISerializer.class);
+	}
+
+	/** The text after {@code change}, or empty with the model as it was. */
+	static Optional<String> edit(LanesDocument document, Consumer<Sequence> change) {
+		Sequence sequence = document.sequence();
+		List<Action> before = List.copyOf(sequence.getActions());
+		ChangeRecorder recorder = new ChangeRecorder(sequence);
+		change.accept(sequence);
+		ChangeDescription description = recorder.endRecording();
+		recorder.dispose();
+		Optional<String> edited;
+		try {
+			edited = new ActionLineEditor(document.text()).apply(sequence, before, description.getObjectChanges());
+		} catch (RuntimeException notSerializable) {
+			edited = Optional.empty();
+		}
+		if (edited.isEmpty()) {
+			description.apply();
+		}
+		return edited;
+	}
+
+	private Optional<String> apply(Sequence sequence, List<Action> before, EMap<EObject, EList<FeatureChange>> changes) {
+		List<Action> after = sequence.getActions();
+		Set<Action> kept = new HashSet<>(after);
+		Set<Action> old = new HashSet<>(before);
+		if (!before.stream().filter(kept::contains).toList().equals(after.stream().filter(old::contains).toList())) {
+			return Optional.empty();
+		}
+		Set<Action> changed = new LinkedHashSet<>();
+		for (Map.Entry<EObject, EList<FeatureChange>> entry : changes) {
+			EObject object = entry.getKey();
+			if (object == sequence) {
+				if (entry.getValue().stream().anyMatch(c -> c.getFeature() != RobolanesPackage.Literals.SEQUENCE__ACTIONS)) {
+					return Optional.empty();
+				}
+				continue;
+			}
+			Action action = EcoreUtil2.getContainerOfType(object, Action.class);
+			if (action == null) {
+				return Optional.empty();
+			}
+			if (kept.contains(action) && old.contains(action)) {
+				changed.add(action);
+				if (action == object && entry.getValue().stream().anyMatch(c -> c.getFeature() == RobolanesPackage.Literals.NAMED_ELEMENT__NAME)) {
+					after.stream().filter(other -> other.getAfter().contains(action)).forEach(changed::add);
+				}
+			}
+		}
+		for (Action action : changed) {
+			if (!replace(action)) {
+				return Optional.empty();
+			}
+		}
+		for (Action action : before) {
+			if (!kept.contains(action)) {
+				remove(action);
+			}
+		}
+		for (int i = 0; i < after.size(); i++) {
+			if (!old.contains(after.get(i)) && !insert(after.get(i), after.subList(0, i), old)) {
+				return Optional.empty();
+			}
+		}
+		return Optional.of(applied());
+	}
+
+	/** Replaces the action's own text (not the spaces and comments before it) by its serialization. */
+	private boolean replace(Action action) {
+		ICompositeNode node = NodeModelUtils.getNode(action);
+		if (node == null) {
+			return false;
+		}
+		String leading = text.substring(node.getTotalOffset(), node.getOffset());
+		String serialized = serializer.serialize(action, FORMATTED);
+		if (!serialized.startsWith(leading)) {
+			return false;
+		}
+		replacements.add(new Replacement(node.getOffset(), node.getEndOffset(), serialized.substring(leading.length()).stripTrailing()));
+		return true;
+	}
+
+	/** Removes the action's line: its indentation, itself, and a comment after it on that line. */
+	private void remove(Action action) {
+		ICompositeNode node = NodeModelUtils.getNode(action);
+		int start = node.getOffset();
+		while (start > 0 && (text.charAt(start - 1) == ' ' || text.charAt(start - 1) == '\t')) {
+			start--;
+		}
+		int end = node.getEndOffset();
+		int lineEnd = text.indexOf('\n', end);
+		String rest = (lineEnd < 0 ? text.substring(end) : text.substring(end, lineEnd)).strip();
+		boolean ownLine = (start == 0 || text.charAt(start - 1) == '\n') && (rest.isEmpty() || rest.startsWith("//"));
+		if (ownLine) {
+			end = lineEnd < 0 ? text.length() : lineEnd + 1;
+		} else {
+			start = node.getOffset();
+		}
+		replacements.add(new Replacement(start, end, ""));
+	}
+
+	/** Puts a new action on a line of its own after the nearest older action before it, indented like that one. */
+	private boolean insert(Action action, List<Action> predecessors, Set<Action> old) {
+		Action anchor = null;
+		for (Action candidate : predecessors) {
+			if (old.contains(candidate)) {
+				anchor = candidate;
+			}
+		}
+		ICompositeNode node = anchor == null ? null : NodeModelUtils.getNode(anchor);
+		if (node == null) {
+			return false;
+		}
+		int lineStart = text.lastIndexOf('\n', node.getOffset() - 1) + 1;
+		String indentation = text.substring(lineStart, node.getOffset());
+		if (!indentation.isBlank()) {
+			return false;
+		}
+		replacements.add(new Replacement(node.getEndOffset(), node.getEndOffset(), "\n" + indentation + serializer.serialize(action, FORMATTED).strip()));
+		return true;
+	}
+
+	private String applied() {
+		// Offsets refer to the old text: apply from the end so that earlier ones stay valid.
+		TreeMap<Integer, List<Replacement>> byOffset = new TreeMap<>(Comparator.reverseOrder());
+		replacements.forEach(r -> byOffset.computeIfAbsent(r.offset(), offset -> new ArrayList<>()).add(r));
+		StringBuilder result = new StringBuilder(text);
+		byOffset.forEach((offset, here) -> result.replace(offset, here.stream().mapToInt(Replacement::end).max().getAsInt(),
+				here.stream().map(Replacement::text).collect(Collectors.joining())));
+		return result.toString();
+	}
+}
