@@ -3,17 +3,13 @@ package org.robolanes.generator;
 import java.io.File;
 import java.net.URI;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 
-import org.eclipse.emf.ecore.resource.Resource;
 import org.eclipse.epsilon.common.module.ModuleElement;
 import org.eclipse.epsilon.common.parse.problem.ParseProblem;
 import org.eclipse.epsilon.egl.EgxModule;
-import org.eclipse.epsilon.emc.emf.InMemoryEmfModel;
 import org.eclipse.epsilon.eol.exceptions.EolRuntimeException;
 import org.eclipse.epsilon.eol.execute.context.Variable;
-import org.robolanes.RobolanesPackage;
 import org.robolanes.Sequence;
 import org.robolanes.generator.OutputPlan.PlannedFile;
 import org.robolanes.generator.StagingTemplateFactory.TemplateParseException;
@@ -53,7 +49,7 @@ public final class CodeGenerator {
 		} catch (Exception unreadable) {
 			throw new GenerationException(GenerationException.Kind.TEMPLATE, display(target, entry.toURI()) + ": cannot be read (" + unreadable.getMessage() + ").");
 		}
-		module.getContext().getModelRepository().addModel(modelOf(sequence));
+		module.getContext().getModelRepository().addModel(new SequenceModel(sequence));
 		// The EGX rules and the EGL templates run in contexts with frame stacks of their own: both need the helpers.
 		TemplateHelpers helpers = new TemplateHelpers();
 		module.getContext().getFrameStack().putGlobal(Variable.createReadOnlyVariable("robolanes", helpers));
@@ -69,24 +65,6 @@ public final class CodeGenerator {
 		} finally {
 			module.getContext().getModelRepository().dispose();
 		}
-	}
-
-	/**
-	 * The sequence and its robot class as one model named "Model": exactly those two resources, not
-	 * whatever else the resource set holds (other robot classes of the folder, for one).
-	 */
-	private static InMemoryEmfModel modelOf(Sequence sequence) {
-		List<Resource> resources = new ArrayList<>(List.of(sequence.eResource()));
-		if (sequence.getRobotClass() != null && sequence.getRobotClass().eResource() != sequence.eResource()) {
-			resources.add(sequence.getRobotClass().eResource());
-		}
-		// No container listener: templates only read, and the model must stay free of Epsilon adapters.
-		return new InMemoryEmfModel("Model", sequence.eResource(), List.of(RobolanesPackage.eINSTANCE), false) {
-			@Override
-			protected List<Resource> getResources() {
-				return resources;
-			}
-		};
 	}
 
 	private static List<String> parseProblems(Target target, URI file, List<ParseProblem> problems) {
