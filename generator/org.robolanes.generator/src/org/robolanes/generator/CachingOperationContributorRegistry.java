@@ -1,7 +1,7 @@
 package org.robolanes.generator;
 
 import java.lang.reflect.Method;
-import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
@@ -36,7 +36,40 @@ final class CachingOperationContributorRegistry extends OperationContributorRegi
 		}
 	}
 
-	private record Question(Class<?> target, boolean modelElement, String name, List<Class<?>> arguments, boolean evaluated) {
+	/**
+	 * What was asked. Asked for nearly every operation call, so it is built from an array and
+	 * compares classes by identity, with its hash computed once.
+	 */
+	private static final class Question {
+		private final Class<?> target;
+		private final boolean modelElement;
+		private final String name;
+		private final Class<?>[] arguments;
+		private final boolean evaluated;
+		private final int hash;
+
+		Question(Class<?> target, boolean modelElement, String name, Class<?>[] arguments, boolean evaluated) {
+			this.target = target;
+			this.modelElement = modelElement;
+			this.name = name;
+			this.arguments = arguments;
+			this.evaluated = evaluated;
+			int h = System.identityHashCode(target);
+			h = 31 * h + name.hashCode();
+			h = 31 * h + Arrays.hashCode(arguments);
+			this.hash = 4 * h + (modelElement ? 2 : 0) + (evaluated ? 1 : 0);
+		}
+
+		@Override
+		public int hashCode() {
+			return hash;
+		}
+
+		@Override
+		public boolean equals(Object other) {
+			return other instanceof Question q && hash == q.hash && target == q.target && modelElement == q.modelElement && evaluated == q.evaluated
+					&& name.equals(q.name) && Arrays.equals(arguments, q.arguments);
+		}
 	}
 
 	/** Who answered: a contributor's own method, or (contributor null) a method of the target itself. */
@@ -49,8 +82,10 @@ final class CachingOperationContributorRegistry extends OperationContributorRegi
 
 	@Override
 	public ObjectMethod findContributedMethodForUnevaluatedParameters(Object target, String name, List<Expression> parameters, IEolContext context) {
-		List<Class<?>> classes = new ArrayList<>(parameters.size());
-		parameters.forEach(parameter -> classes.add(parameter == null ? null : parameter.getClass()));
+		Class<?>[] classes = new Class<?>[parameters.size()];
+		for (int i = 0; i < classes.length; i++) {
+			classes[i] = classOf(parameters.get(i));
+		}
 		Question question = new Question(classOf(target), isModelElement(target, context), name, classes, false);
 		Answer answer = answers.get(question);
 		if (answer == null) {
@@ -61,9 +96,9 @@ final class CachingOperationContributorRegistry extends OperationContributorRegi
 
 	@Override
 	public ObjectMethod findContributedMethodForEvaluatedParameters(Object target, String name, Object[] arguments, IEolContext context) {
-		List<Class<?>> classes = new ArrayList<>(arguments.length);
-		for (Object argument : arguments) {
-			classes.add(classOf(argument));
+		Class<?>[] classes = new Class<?>[arguments.length];
+		for (int i = 0; i < classes.length; i++) {
+			classes[i] = classOf(arguments[i]);
 		}
 		Question question = new Question(classOf(target), isModelElement(target, context), name, classes, true);
 		Answer answer = answers.get(question);
