@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.regex.Pattern;
 
 /**
  * What a generation run will write, collected in memory while the templates run, then committed to
@@ -45,6 +46,9 @@ public final class OutputPlan {
 	/** The staging folders a commit creates inside the output folder; never a valid target. */
 	static final String STAGING_PREFIX = ".robolanes-staging-";
 
+	/** A path starting with a drive letter, like {@code C:}: compiled once, since every output path is checked. */
+	private static final Pattern WINDOWS_DRIVE = Pattern.compile("[A-Za-z]:.*");
+
 	private final Path folder;
 	private final Map<String, PlannedFile> files = new LinkedHashMap<>();
 
@@ -69,9 +73,9 @@ public final class OutputPlan {
 		return Files.readString(file, StandardCharsets.UTF_8);
 	}
 
-	void write(String path, String content) throws IOException {
+	/** Plans a file's new content; {@code existing} is what {@link #existing(String)} read for it. */
+	void write(String path, String existing, String content) {
 		claim(path);
-		String existing = existing(path);
 		Change change = existing == null ? Change.CREATE : existing.equals(content) ? Change.UNCHANGED : Change.UPDATE;
 		files.put(path, new PlannedFile(path, change, content));
 	}
@@ -98,7 +102,7 @@ public final class OutputPlan {
 		if (requested.indexOf('\\') >= 0 || requested.indexOf('\0') >= 0) {
 			throw new IllegalArgumentException("Output path '" + requested + "' contains a backslash or NUL; use '/' between folders.");
 		}
-		if (requested.startsWith("/") || requested.matches("^[A-Za-z]:.*")) {
+		if (requested.startsWith("/") || WINDOWS_DRIVE.matcher(requested).matches()) {
 			throw new IllegalArgumentException("Output path '" + requested + "' is absolute; output paths are relative to the output folder.");
 		}
 		List<String> segments = new ArrayList<>();

@@ -74,7 +74,7 @@ final class StagingTemplateFactory extends EglTemplateFactory {
 					plan.keep(relative);
 				} else {
 					String content = isProcessed() ? getContents() : process();
-					plan.write(relative, existing != null && merge ? merge(existing) : content);
+					plan.write(relative, existing, existing != null && merge ? merge(existing) : content);
 				}
 				return plan.folder().resolve(relative).toFile();
 			} catch (IllegalArgumentException | IOException refused) {
