@@ -30,8 +30,9 @@ try {
         await page.waitForFunction(selector => document.querySelectorAll(selector).length > 0, actions, { timeout: 60000 });
         firstPaints.push(await page.evaluate(() => performance.now()));
     }
-    // Delete an action, then undo: each is one round trip that re-lays out the whole diagram. Each edit
-    // starts once the server is idle again (the markers of the one before arrived), as a user's would.
+    // Delete an action, then undo, 30 times: each is one round trip that re-lays out the whole diagram
+    // (the server's compiler warms up over the first few, as in any session). Each edit starts once
+    // the server is idle again (the markers of the one before arrived), as a user's would.
     const onScreen = (await page.locator(actions).first().getAttribute('id')).replace('sprotty_', '');
     const { times: roundTrips, markers } = await page.evaluate(async ([deleted, rounds]) => {
         const studio = window.studio;
@@ -64,7 +65,7 @@ try {
             await edit({ kind: 'glspUndo' }, present);
         }
         return { times, markers };
-    }, [onScreen, 10]);
+    }, [onScreen, 30]);
     const drawn = `${await page.locator(lanes).count()} lanes and ${await page.locator(actions).count()} of ${size} actions on the first screen`;
     const sorted = values => [...values].sort((a, b) => a - b);
     const median = values => sorted(values)[Math.floor(values.length / 2)];

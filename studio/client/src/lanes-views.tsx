@@ -1,17 +1,16 @@
 /** @jsx svg */
 import {
-    Bounds,
+    GChildElement,
     GEdge,
     GEdgeView,
     GGraph,
     GGraphView,
+    GModelElement,
     GNode,
     Point,
     RenderingContext,
     ShapeView,
     angleOfPoint,
-    getAbsoluteBounds,
-    getAbsoluteRouteBounds,
     svg,
     toDegrees
 } from '@eclipse-glsp/client';
@@ -50,19 +49,32 @@ export class DependencyEdgeView extends GEdgeView {
         return this.mayBeOnScreen(edge, context) ? super.render(edge, context) : (undefined as unknown as VNode);
     }
 
-    /** Whether the box around both ends and every bend meets the viewport: cheap, and never wrong for a straight or bent arrow. */
+    /**
+     * Whether the box around both ends and every bend meets the viewport: cheap (in the graph's own
+     * coordinates, no bounds objects made), and never wrong for a straight or bent arrow.
+     */
     protected mayBeOnScreen(edge: Readonly<GEdge>, context: RenderingContext): boolean {
         const source = edge.source;
         const target = edge.target;
-        if (context.targetKind === 'hidden' || source === undefined || target === undefined) {
+        const graph = edge.parent;
+        if (context.targetKind === 'hidden' || source === undefined || target === undefined || !(graph instanceof GGraph)) {
             return true;
         }
-        let box = Bounds.combine(getAbsoluteBounds(source), getAbsoluteBounds(target));
-        if (edge.routingPoints.length > 0) {
-            box = Bounds.combine(box, getAbsoluteRouteBounds(edge, edge.routingPoints));
+        const box = { left: Infinity, top: Infinity, right: -Infinity, bottom: -Infinity };
+        const include = (x: number, y: number, width = 0, height = 0): void => {
+            box.left = Math.min(box.left, x);
+            box.top = Math.min(box.top, y);
+            box.right = Math.max(box.right, x + width);
+            box.bottom = Math.max(box.bottom, y + height);
+        };
+        for (const end of [source, target]) {
+            const at = inGraph(end, graph);
+            include(at.x, at.y, end.size.width, end.size.height);
         }
-        const canvas = edge.root.canvasBounds;
-        return box.x <= canvas.width && box.x + box.width >= 0 && box.y <= canvas.height && box.y + box.height >= 0;
+        edge.routingPoints.forEach(point => include(point.x, point.y));
+        const width = graph.canvasBounds.width / graph.zoom;
+        const height = graph.canvasBounds.height / graph.zoom;
+        return box.left <= graph.scroll.x + width && box.right >= graph.scroll.x && box.top <= graph.scroll.y + height && box.bottom >= graph.scroll.y;
     }
 
     protected override renderAdditionals(edge: GEdge, segments: Point[], context: RenderingContext): VNode[] {
@@ -79,6 +91,18 @@ export class DependencyEdgeView extends GEdgeView {
         );
         return additionals;
     }
+}
+
+/** Where a node inside the graph is, in the graph's coordinates: the sum of its own and its containers' positions. */
+function inGraph(node: Readonly<GNode | GChildElement>, graph: Readonly<GGraph>): Point {
+    let x = 0;
+    let y = 0;
+    for (let element: Readonly<GModelElement> = node; element !== graph && element instanceof GChildElement; element = element.parent) {
+        const position = (element as unknown as { position?: Point }).position;
+        x += position?.x ?? 0;
+        y += position?.y ?? 0;
+    }
+    return { x, y };
 }
 
 /** A lane: a light band for one resource, with the resource's name in a header column on the left. */

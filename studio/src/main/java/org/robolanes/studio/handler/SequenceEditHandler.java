@@ -25,7 +25,7 @@ abstract class SequenceEditHandler<O extends Operation> extends BasicOperationHa
 		String before = document.text();
 		String after = SequenceEditor.edit(document, change);
 		if (after.equals(before)) {
-			document.setText(before);
+			document.reparse();
 			return doNothing();
 		}
 		// The command's execute() parses the new text, replacing the model the change touched.

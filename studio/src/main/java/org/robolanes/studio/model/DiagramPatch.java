@@ -2,16 +2,24 @@ package org.robolanes.studio.model;
 
 import java.util.ArrayList;
 import java.util.Collection;
+import java.util.Collections;
 import java.util.HashMap;
+import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
 import java.util.function.Consumer;
 
+import org.eclipse.emf.common.util.EList;
+
+import org.eclipse.emf.ecore.EClass;
 import org.eclipse.emf.ecore.EObject;
+import org.eclipse.emf.ecore.InternalEObject;
 import org.eclipse.emf.ecore.EReference;
 import org.eclipse.emf.ecore.EStructuralFeature;
 import org.eclipse.emf.ecore.util.EcoreUtil;
+import org.eclipse.emf.ecore.util.EcoreUtil.EqualityHelper;
 import org.eclipse.glsp.graph.GModelElement;
 import org.eclipse.glsp.graph.GModelRoot;
 import org.eclipse.glsp.graph.GraphPackage;
@@ -34,53 +42,79 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 	}
 
 	public static DiagramPatch between(GModelRoot shown, GModelRoot next) {
-		Map<String, GModelElement> old = new HashMap<>();
-		Map<GModelElement, Integer> places = new HashMap<>();
-		forEachInside(shown, element -> {
-			old.put(element.getId(), element);
-			places.put(element, places.size());
-		});
-		Builder builder = new Builder(old, places);
+		Builder builder = new Builder();
+		forEachInside(shown, element -> builder.old.put(element.getId(), new Shown(element, builder.old.size())));
 		builder.compareChildren(shown, next);
-		old.values().stream().filter(element -> !builder.matched.containsKey(element.getId()) && builder.matched.containsKey(element.getParent().getId()))
-				.forEach(element -> builder.removed.add(element.getId()));
+		builder.collectRemoved(shown);
 		return new DiagramPatch(builder.removed, builder.changed, builder.added, builder.removed.size() + builder.changed.size() + builder.addedElements);
 	}
 
+	/** An element of the shown diagram, and its place in document order. */
+	private record Shown(GModelElement element, int place) {
+	}
+
 	private static final class Builder {
-		private final Map<String, GModelElement> old;
-		private final Map<GModelElement, Integer> places;
-		private final Map<String, GModelElement> matched = new HashMap<>();
+		private final Map<String, Shown> old = new HashMap<>();
+		private final Set<GModelElement> matched = Collections.newSetFromMap(new IdentityHashMap<>());
+		private final Map<EClass, int[]> properties = new HashMap<>();
+		private final EqualityHelper equality = new EqualityHelper();
 		private final List<String> removed = new ArrayList<>();
 		private final List<GModelElement> changed = new ArrayList<>();
 		private final List<Addition> added = new ArrayList<>();
 		private int addedElements;
 
-		Builder(Map<String, GModelElement> old, Map<GModelElement, Integer> places) {
-			this.old = old;
-			this.places = places;
-		}
-
 		/** Children that stay in the same parent and order are compared; any others count as new. */
 		void compareChildren(GModelElement shown, GModelElement next) {
-			matched.put(next.getId(), next);
+			matched.add(shown);
 			List<GModelElement> children = next.getChildren();
 			int lastPlace = -1;
 			for (int i = 0; i < children.size(); i++) {
 				GModelElement child = children.get(i);
-				GModelElement previous = old.get(child.getId());
-				// Document order in the old diagram: among the children of one parent, their order.
-				int place = previous == null || previous.getParent() != shown ? -1 : places.get(previous);
-				if (place > lastPlace && previous.eClass() == child.eClass() && Objects.equals(previous.getType(), child.getType())) {
-					lastPlace = place;
-					if (!sameOwnProperties(previous, child)) {
+				Shown previous = old.get(child.getId());
+				if (previous != null && previous.element().getParent() == shown && previous.place() > lastPlace
+						&& previous.element().eClass() == child.eClass() && Objects.equals(previous.element().getType(), child.getType())) {
+					lastPlace = previous.place();
+					if (!sameOwnProperties(previous.element(), child)) {
 						changed.add(withoutChildren(child));
 					}
-					compareChildren(previous, child);
+					compareChildren(previous.element(), child);
 				} else {
 					added.add(new Addition(next.getId(), i, child));
 					addedElements += size(child);
 				}
+			}
+		}
+
+		/** The shown elements no longer there, outermost only. */
+		void collectRemoved(GModelElement shown) {
+			for (GModelElement child : shown.getChildren()) {
+				if (matched.contains(child)) {
+					collectRemoved(child);
+				} else {
+					removed.add(child.getId());
+				}
+			}
+		}
+
+		@SuppressWarnings("unchecked")
+		private boolean sameOwnProperties(GModelElement a, GModelElement b) {
+			InternalEObject x = (InternalEObject) a;
+			InternalEObject y = (InternalEObject) b;
+			try {
+				for (int id : properties.computeIfAbsent(a.eClass(), DiagramPatch::ownProperties)) {
+					Object u = x.eGet(id, false, true);
+					Object v = y.eGet(id, false, true);
+					boolean same = u instanceof EObject single ? equality.equals(single, (EObject) v)
+							: u instanceof EList<?> list && !list.isEmpty() && list.get(0) instanceof EObject
+									? equality.equals((List<EObject>) list, (List<EObject>) v)
+									: Objects.equals(u, v);
+					if (!same) {
+						return false;
+					}
+				}
+				return true;
+			} finally {
+				equality.clear();
 			}
 		}
 	}
@@ -107,21 +141,9 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 				&& (!(feature instanceof EReference reference) || reference.isContainment());
 	}
 
-	@SuppressWarnings("unchecked")
-	private static boolean sameOwnProperties(GModelElement a, GModelElement b) {
-		for (EStructuralFeature feature : a.eClass().getEAllStructuralFeatures()) {
-			if (!isOwnProperty(feature)) {
-				continue;
-			}
-			Object x = a.eGet(feature);
-			Object y = b.eGet(feature);
-			boolean same = !(feature instanceof EReference) ? Objects.equals(x, y)
-					: feature.isMany() ? EcoreUtil.equals((List<EObject>) x, (List<EObject>) y) : EcoreUtil.equals((EObject) x, (EObject) y);
-			if (!same) {
-				return false;
-			}
-		}
-		return true;
+	/** The feature ids of an element type's own properties. */
+	private static int[] ownProperties(EClass type) {
+		return type.getEAllStructuralFeatures().stream().filter(DiagramPatch::isOwnProperty).mapToInt(type::getFeatureID).toArray();
 	}
 
 	@SuppressWarnings("unchecked")

@@ -70,11 +70,31 @@ public final class LanesDocument {
 		return resource.getContents().isEmpty() ? null : (Sequence) resource.getContents().get(0);
 	}
 
-	/** Replaces the text and parses it again. */
+	/**
+	 * Replaces the text and parses it again: only the part that differs, where Xtext's partial parser
+	 * can (a diagram edit usually changes a line or two of a long file); it parses everything when it
+	 * cannot. The model must be as the old text says, or changed only as the new text says.
+	 */
 	public void setText(String newText) {
+		String oldText = text;
+		int start = 0;
+		int shorter = Math.min(oldText.length(), newText.length());
+		while (start < shorter && oldText.charAt(start) == newText.charAt(start)) {
+			start++;
+		}
+		int end = 0;
+		while (end < shorter - start && oldText.charAt(oldText.length() - 1 - end) == newText.charAt(newText.length() - 1 - end)) {
+			end++;
+		}
+		text = newText;
+		resource.update(start, oldText.length() - start - end, newText.substring(start, newText.length() - end));
+		EcoreUtil.resolveAll(resource);
+	}
+
+	/** Parses all of the text again: the model is as the text says, whatever was done to it. */
+	public void reparse() {
 		try {
-			text = newText;
-			resource.reparse(newText);
+			resource.reparse(text);
 			EcoreUtil.resolveAll(resource);
 		} catch (IOException cannotHappen) {
 			throw new IllegalStateException("Re-parsing text in memory failed", cannotHappen);

@@ -200,4 +200,33 @@ class SequenceEditorTest {
 		assertTrue(ActionLineEditor.edit(document, sequence -> sequence.getVariables().get(0).setName("start")).isEmpty());
 		assertEquals("home", document.sequence().getVariables().get(0).getName());
 	}
+
+	@Test
+	void afterEditsParsedInPartsTheModelIsWhatTheWholeTextSays() throws IOException {
+		Consumer<Sequence> addAfter = sequence -> action(sequence, "open").getAfter().add(action(sequence, "go"));
+		Consumer<Sequence> rename = sequence -> action(sequence, "close").setName("grip");
+		Consumer<Sequence> delete = sequence -> {
+			Action go = action(sequence, "go");
+			sequence.getActions().forEach(other -> other.getAfter().remove(go));
+			sequence.getActions().remove(go);
+		};
+		String before = document.text();
+		for (Consumer<Sequence> change : List.of(addAfter, rename, delete)) {
+			document.setText(edit(change));
+		}
+		String edited = document.text();
+		document.setText(before);
+		document.setText(edited);
+		Path file = folder.resolve("whole.lanes");
+		Files.writeString(file, edited);
+		LanesDocument whole = LanesDocument.open(file, document.resource().getResourceSet() instanceof XtextResourceSet set ? set : null);
+		assertEquals(outline(whole.sequence()), outline(document.sequence()));
+		assertEquals(List.of("open after ", "grip after open", "back after grip"), outline(document.sequence()).subList(0, 3));
+	}
+
+	/** Each action with its call and what it comes after, as resolved in the model. */
+	private static List<String> outline(Sequence sequence) {
+		return sequence.getActions().stream().map(a -> a.getName() + " after " + String.join(", ", a.getAfter().stream().map(Action::getName).toList()))
+				.toList();
+	}
 }
