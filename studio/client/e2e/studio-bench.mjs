@@ -70,8 +70,11 @@ try {
     const sorted = values => [...values].sort((a, b) => a - b);
     const median = values => sorted(values)[Math.floor(values.length / 2)];
     console.log(`studio ${size} actions: first paint ${firstPaints.map(t => (t / 1000).toFixed(2)).join(' / ')} s (3 page loads; goal < 2 s), ${drawn}`);
-    console.log(`studio ${size} actions: edit round-trip median ${median(roundTrips).toFixed(0)} ms, max ${Math.max(...roundTrips).toFixed(0)} ms `
-        + `over ${roundTrips.length} edits (delete and undo; goal < 100 ms); its markers after ${median(markers).toFixed(0)} ms`);
+    const deletes = roundTrips.filter((_, i) => i % 2 === 0);
+    const undos = roundTrips.filter((_, i) => i % 2 === 1);
+    console.log(`studio ${size} actions: edit round-trip median ${median(roundTrips).toFixed(0)} ms (delete ${median(deletes).toFixed(0)} ms, `
+        + `undo ${median(undos).toFixed(0)} ms), max ${Math.max(...roundTrips).toFixed(0)} ms over ${roundTrips.length} edits (goal < 100 ms); `
+        + `their markers after ${median(markers).toFixed(0)} ms`);
 } finally {
     await browser.close();
     studio.stop();

@@ -8,7 +8,6 @@ import org.eclipse.xtext.EcoreUtil2;
 import org.eclipse.xtext.scoping.IGlobalScopeProvider;
 import org.eclipse.xtext.scoping.IScope;
 import org.eclipse.xtext.scoping.Scopes;
-import org.eclipse.xtext.scoping.impl.MapBasedScope;
 import org.eclipse.xtext.util.IResourceScopeCache;
 import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
@@ -61,10 +60,10 @@ public class LanesScopeProvider extends AbstractLanesScopeProvider {
 			return definition == null || definition.eIsProxy() ? IScope.NULLSCOPE : Scopes.scopeFor(definition.getParameters());
 		}
 		if (reference == RobolanesPackage.Literals.ACTION__RESULT || reference == RobolanesPackage.Literals.VARIABLE_REFERENCE__VARIABLE) {
-			return cached("variables", context, () -> indexed(sequence.getVariables()));
+			return cached("variables", context, () -> ElementIndexedScope.of(sequence.getVariables()));
 		}
 		if (reference == RobolanesPackage.Literals.ACTION__AFTER) {
-			return cached("actions", context, () -> indexed(sequence.getActions()));
+			return cached("actions", context, () -> ElementIndexedScope.of(sequence.getActions()));
 		}
 		if (reference == RobolanesPackage.Literals.FIELD_ACCESS__FIELD) {
 			return context instanceof FieldAccess access ? fieldsOf(Types.declaredTypeOf(access.getReceiver())) : IScope.NULLSCOPE;
@@ -78,10 +77,6 @@ public class LanesScopeProvider extends AbstractLanesScopeProvider {
 
 	private IScope cached(String key, EObject context, Provider<IScope> scope) {
 		return cache.get(List.of(LanesScopeProvider.class, key), context.eResource(), scope);
-	}
-
-	private static IScope indexed(List<? extends EObject> elements) {
-		return MapBasedScope.createScope(IScope.NULLSCOPE, Scopes.scopedElementsFor(elements));
 	}
 
 	private static IScope fieldsOf(Object type) {

@@ -11,7 +11,6 @@ import java.util.Objects;
 import java.util.Set;
 import java.util.function.Consumer;
 
-import org.eclipse.emf.common.util.EList;
 
 import org.eclipse.emf.ecore.EClass;
 import org.eclipse.emf.ecore.EObject;
@@ -20,8 +19,10 @@ import org.eclipse.emf.ecore.EReference;
 import org.eclipse.emf.ecore.EStructuralFeature;
 import org.eclipse.emf.ecore.util.EcoreUtil;
 import org.eclipse.emf.ecore.util.EcoreUtil.EqualityHelper;
+import org.eclipse.glsp.graph.GDimension;
 import org.eclipse.glsp.graph.GModelElement;
 import org.eclipse.glsp.graph.GModelRoot;
+import org.eclipse.glsp.graph.GPoint;
 import org.eclipse.glsp.graph.GraphPackage;
 
 /**
@@ -96,19 +97,12 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 			}
 		}
 
-		@SuppressWarnings("unchecked")
 		private boolean sameOwnProperties(GModelElement a, GModelElement b) {
 			InternalEObject x = (InternalEObject) a;
 			InternalEObject y = (InternalEObject) b;
 			try {
 				for (int id : properties.computeIfAbsent(a.eClass(), DiagramPatch::ownProperties)) {
-					Object u = x.eGet(id, false, true);
-					Object v = y.eGet(id, false, true);
-					boolean same = u instanceof EObject single ? equality.equals(single, (EObject) v)
-							: u instanceof EList<?> list && !list.isEmpty() && list.get(0) instanceof EObject
-									? equality.equals((List<EObject>) list, (List<EObject>) v)
-									: Objects.equals(u, v);
-					if (!same) {
+					if (!sameValue(x.eGet(id, false, true), y.eGet(id, false, true))) {
 						return false;
 					}
 				}
@@ -116,6 +110,28 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 			} finally {
 				equality.clear();
 			}
+		}
+
+		/** Points and sizes, which every element has, compared directly; other values as EMF compares them. */
+		private boolean sameValue(Object u, Object v) {
+			if (u instanceof GPoint p && v instanceof GPoint q) {
+				return p.getX() == q.getX() && p.getY() == q.getY();
+			}
+			if (u instanceof GDimension p && v instanceof GDimension q) {
+				return p.getWidth() == q.getWidth() && p.getHeight() == q.getHeight();
+			}
+			if (u instanceof List<?> us && v instanceof List<?> vs) {
+				if (us.size() != vs.size()) {
+					return false;
+				}
+				for (int i = 0; i < us.size(); i++) {
+					if (!sameValue(us.get(i), vs.get(i))) {
+						return false;
+					}
+				}
+				return true;
+			}
+			return u instanceof EObject single && v instanceof EObject other ? equality.equals(single, other) : Objects.equals(u, v);
 		}
 	}
 

@@ -23,7 +23,8 @@ import org.robolanes.studio.files.AtomicFile;
 /**
  * The .lanes file a diagram edits. Its text is the truth: every edit replaces the text (a whole new
  * version, made by {@link SequenceEditor} so that untouched parts keep their comments and layout)
- * and the model is parsed again from it; undo swaps the text back. What the file held when it was
+ * and the model is parsed again from it, right away or, after an edit, once the diagram is out;
+ * undo swaps the text back. What the file held when it was
  * last read or written is remembered, to notice when someone else changes it.
  */
 public final class LanesDocument {
@@ -33,6 +34,10 @@ public final class LanesDocument {
 	private final Path file;
 	private final XtextResource resource;
 	private String text;
+	/** The text the resource was last parsed from: it differs from {@link #text} after {@link #edited}. */
+	private String parsedText;
+	/** Counts the changes of the model, so that what refers to its elements knows when to look again. */
+	private int version;
 	private String savedText;
 	private FileTime savedStamp;
 
@@ -40,6 +45,7 @@ public final class LanesDocument {
 		this.file = file;
 		this.resource = resource;
 		this.text = text;
+		this.parsedText = text;
 		this.savedText = text;
 		this.savedStamp = stamp;
 	}
@@ -61,34 +67,65 @@ public final class LanesDocument {
 		return text;
 	}
 
+	/** The resource, parsed from the current text (its node model is needed for positions in the text). */
 	public XtextResource resource() {
+		ensureParsed();
 		return resource;
 	}
 
-	/** The sequence, or null when the text does not even parse into one. */
+	/** Changes whenever the model does: elements looked up in an older version may be gone. */
+	public int version() {
+		return version;
+	}
+
+	/**
+	 * The sequence, or null when the text does not even parse into one. After {@link #edited} it is
+	 * the edited model, which says what the text says, before that text is parsed.
+	 */
 	public Sequence sequence() {
 		return resource.getContents().isEmpty() ? null : (Sequence) resource.getContents().get(0);
 	}
 
 	/**
+	 * Takes the text of an edit whose model change has already been made ({@link SequenceEditor}'s):
+	 * the model says what the text says, so parsing it can wait until positions in the text are
+	 * needed ({@link #resource()}, {@link #validate}), which is after the edit's diagram has gone to
+	 * the client.
+	 */
+	public void edited(String newText) {
+		text = newText;
+		version++;
+	}
+
+	/**
 	 * Replaces the text and parses it again: only the part that differs, where Xtext's partial parser
 	 * can (a diagram edit usually changes a line or two of a long file); it parses everything when it
-	 * cannot. The model must be as the old text says, or changed only as the new text says.
+	 * cannot.
 	 */
 	public void setText(String newText) {
-		String oldText = text;
+		ensureParsed();
+		text = newText;
+		ensureParsed();
+	}
+
+	/** Parses the part of the text that differs from what the resource was parsed from. */
+	private void ensureParsed() {
+		if (parsedText.equals(text)) {
+			return;
+		}
 		int start = 0;
-		int shorter = Math.min(oldText.length(), newText.length());
-		while (start < shorter && oldText.charAt(start) == newText.charAt(start)) {
+		int shorter = Math.min(parsedText.length(), text.length());
+		while (start < shorter && parsedText.charAt(start) == text.charAt(start)) {
 			start++;
 		}
 		int end = 0;
-		while (end < shorter - start && oldText.charAt(oldText.length() - 1 - end) == newText.charAt(newText.length() - 1 - end)) {
+		while (end < shorter - start && parsedText.charAt(parsedText.length() - 1 - end) == text.charAt(text.length() - 1 - end)) {
 			end++;
 		}
-		text = newText;
-		resource.update(start, oldText.length() - start - end, newText.substring(start, newText.length() - end));
+		resource.update(start, parsedText.length() - start - end, text.substring(start, text.length() - end));
 		EcoreUtil.resolveAll(resource);
+		parsedText = text;
+		version++;
 	}
 
 	/** Parses all of the text again: the model is as the text says, whatever was done to it. */
@@ -96,6 +133,8 @@ public final class LanesDocument {
 		try {
 			resource.reparse(text);
 			EcoreUtil.resolveAll(resource);
+			parsedText = text;
+			version++;
 		} catch (IOException cannotHappen) {
 			throw new IllegalStateException("Re-parsing text in memory failed", cannotHappen);
 		}
@@ -103,7 +142,7 @@ public final class LanesDocument {
 
 	/** The diagnostics of the current text, exactly those of {@code robolanes validate}. */
 	public List<Issue> validate(IResourceValidator validator) {
-		return validator.validate(resource, CheckMode.ALL, CancelIndicator.NullImpl);
+		return validator.validate(resource(), CheckMode.ALL, CancelIndicator.NullImpl);
 	}
 
 	/** Whether the text differs from what the file held when last read or written. */

@@ -55,7 +55,6 @@ public class LanesGModelFactory implements GModelFactory {
 	public void createGModel() {
 		Sequence sequence = state.document().sequence();
 		GGraph graph = new GGraphBuilder().id("lanes").build();
-		state.clearIndex();
 		if (sequence != null) {
 			ConcurrencyReport concurrency = new ConcurrencyAnalysis().analyse(sequence);
 			TimingAnalysis.Result timing = timing(sequence, concurrency);
@@ -68,7 +67,6 @@ public class LanesGModelFactory implements GModelFactory {
 			}
 			for (LaneLayout.Arrow arrow : layout.arrows()) {
 				GEdge edge = dependency(arrow, critical);
-				state.indexDependency(edge.getId(), arrow.from(), arrow.to());
 				graph.getChildren().add(edge);
 			}
 		}
@@ -158,7 +156,6 @@ public class LanesGModelFactory implements GModelFactory {
 		for (Action action : lane.actions()) {
 			Box box = boxes.get(action);
 			String id = LanesModelTypes.actionId(action.getName());
-			state.indexAction(id, action);
 			GNodeBuilder actionNode = new GNodeBuilder(LanesModelTypes.ACTION).id(id).position(box.x(), box.y() - band.y())
 					.size(box.width(), box.height()).addArgument("definition", Labels.qualifiedDefinition(action)).addCssClass("action")
 					.add(new GLabelBuilder(LanesModelTypes.ACTION_NAME).id(id + "_name").text(String.valueOf(action.getName()))

@@ -1,6 +1,7 @@
 package org.robolanes.studio.model;
 
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 
@@ -8,16 +9,17 @@ import org.eclipse.glsp.graph.GModelIndex;
 import org.eclipse.glsp.graph.GModelRoot;
 import org.eclipse.glsp.server.model.DefaultGModelState;
 import org.robolanes.Action;
+import org.robolanes.Sequence;
+import org.robolanes.studio.utils.LanesModelTypes;
 
 /**
  * The state of one open diagram: the document it shows, and the actions and dependencies behind its
- * element ids.
+ * element ids (named as {@link LanesModelTypes} names them).
  */
 public class LanesModelState extends DefaultGModelState {
 
 	private LanesDocument document;
-	private final Map<String, Action> actionsById = new HashMap<>();
-	private final Map<String, Action[]> dependenciesById = new HashMap<>();
+	private Elements elements;
 
 	/**
 	 * The element index is made when first asked for (by an operation, or the markers after an
@@ -46,27 +48,36 @@ public class LanesModelState extends DefaultGModelState {
 		this.document = document;
 	}
 
-	void indexAction(String id, Action action) {
-		actionsById.put(id, action);
-	}
-
-	void indexDependency(String id, Action from, Action to) {
-		dependenciesById.put(id, new Action[] { from, to });
-	}
-
-	void clearIndex() {
-		actionsById.clear();
-		dependenciesById.clear();
-	}
-
 	/** The predecessor and successor a dependency element of the current diagram stands for. */
 	public Optional<Action[]> dependency(String elementId) {
-		return Optional.ofNullable(dependenciesById.get(elementId));
+		return Optional.ofNullable(elements().dependencies().get(elementId));
 	}
 
 	/** The action an element id of the current diagram stands for. */
 	public Optional<Action> action(String elementId) {
-		return Optional.ofNullable(actionsById.get(elementId));
+		return Optional.ofNullable(elements().actions().get(elementId));
+	}
+
+	/** The model's actions and dependencies by the ids of their diagram elements. */
+	private record Elements(int version, Map<String, Action> actions, Map<String, Action[]> dependencies) {
+	}
+
+	/** The elements of the parsed model (an operation must not act on elements a parse has replaced). */
+	private Elements elements() {
+		document.resource();
+		if (elements == null || elements.version() != document.version()) {
+			Map<String, Action> actions = new HashMap<>();
+			Map<String, Action[]> dependencies = new HashMap<>();
+			Sequence sequence = document.sequence();
+			for (Action action : sequence == null ? List.<Action>of() : sequence.getActions()) {
+				actions.put(LanesModelTypes.actionId(action.getName()), action);
+				for (Action predecessor : action.getAfter()) {
+					dependencies.put(LanesModelTypes.dependencyId(predecessor.getName(), action.getName()), new Action[] { predecessor, action });
+				}
+			}
+			elements = new Elements(document.version(), actions, dependencies);
+		}
+		return elements;
 	}
 
 	/** After a reload from disk, undo must not step back into the replaced text. */

@@ -23,9 +23,11 @@ public final class SequenceEditor {
 
 	/**
 	 * The text of the document after {@code change}. The document's model is changed on the way, so
-	 * the caller must set the returned text (or the old one) on the document afterwards.
+	 * the caller must hand the returned text to the document ({@link LanesDocument#edited}) or parse
+	 * the old one again ({@link LanesDocument#reparse}).
 	 */
 	public static String edit(LanesDocument document, Consumer<Sequence> change) {
+		document.resource();
 		return ActionLineEditor.edit(document, change).orElseGet(() -> serialized(document, change));
 	}
 

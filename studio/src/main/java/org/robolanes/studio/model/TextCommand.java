@@ -24,9 +24,10 @@ public final class TextCommand extends AbstractCommand {
 		return true;
 	}
 
+	/** The edit has changed the model already (see {@link SequenceEditor}): only the text is taken. */
 	@Override
 	public void execute() {
-		document.setText(after);
+		document.edited(after);
 	}
 
 	@Override
