@@ -70,6 +70,15 @@ class SequenceEditorTest {
 		return SequenceEditor.edit(document, change);
 	}
 
+	/** Deletes an action and the dependencies on it, as the diagram's delete does. */
+	private Consumer<Sequence> deleting(String name) {
+		return sequence -> {
+			Action deleted = action(sequence, name);
+			sequence.getActions().forEach(other -> other.getAfter().remove(deleted));
+			sequence.getActions().remove(deleted);
+		};
+	}
+
 	private Action action(Sequence sequence, String name) {
 		return sequence.getActions().stream().filter(a -> a.getName().equals(name)).findFirst().orElseThrow();
 	}
@@ -119,11 +128,7 @@ class SequenceEditorTest {
 
 	@Test
 	void deletingAnActionRemovesItsLineAndTheDependenciesOnIt() {
-		String text = edit(sequence -> {
-			Action open = action(sequence, "open");
-			action(sequence, "close").getAfter().remove(open);
-			sequence.getActions().remove(open);
-		});
+		String text = edit(deleting("open"));
 		assertEquals(SEQUENCE.replace("    open:  Gripper.Open()\n", "").replace("after go, open", "after go"), text);
 	}
 
@@ -151,11 +156,7 @@ class SequenceEditorTest {
 
 	@Test
 	void deletingAnActionTakesTheCommentOnItsLineAlong() {
-		String text = edit(sequence -> {
-			Action go = action(sequence, "go");
-			action(sequence, "close").getAfter().remove(go);
-			sequence.getActions().remove(go);
-		});
+		String text = edit(deleting("go"));
 		assertEquals(SEQUENCE.replace("    go:    Base.MoveTo(target = there) -> arrived // drive first\n", "").replace("after go, open", "after open"), text);
 	}
 
@@ -205,11 +206,7 @@ class SequenceEditorTest {
 	void afterEditsParsedInPartsTheModelIsWhatTheWholeTextSays() throws IOException {
 		Consumer<Sequence> addAfter = sequence -> action(sequence, "open").getAfter().add(action(sequence, "go"));
 		Consumer<Sequence> rename = sequence -> action(sequence, "close").setName("grip");
-		Consumer<Sequence> delete = sequence -> {
-			Action go = action(sequence, "go");
-			sequence.getActions().forEach(other -> other.getAfter().remove(go));
-			sequence.getActions().remove(go);
-		};
+		Consumer<Sequence> delete = deleting("go");
 		String before = document.text();
 		for (Consumer<Sequence> change : List.of(addAfter, rename, delete)) {
 			document.setText(edit(change));
