@@ -147,18 +147,19 @@ final class ActionLineEditor {
 			start--;
 		}
 		int end = node.getEndOffset();
-		int lineEnd = text.indexOf('\n', end);
-		String rest = (lineEnd < 0 ? text.substring(end) : text.substring(end, lineEnd)).strip();
-		boolean ownLine = (start == 0 || text.charAt(start - 1) == '\n') && (rest.isEmpty() || rest.startsWith("//"));
-		if (ownLine) {
-			end = lineEnd < 0 ? text.length() : lineEnd + 1;
+		int lineEnd = endOfLine(end);
+		if ((start == 0 || text.charAt(start - 1) == '\n') && lineEnd >= 0) {
+			end = Math.min(text.length(), lineEnd + 1);
 		} else {
 			start = node.getOffset();
 		}
 		replacements.add(new Replacement(start, end, ""));
 	}
 
-	/** Puts a new action on a line of its own after the nearest older action before it, indented like that one. */
+	/**
+	 * Puts a new action on a line of its own after the nearest older action before it, indented like
+	 * that one (after the comment that ends that action's line, if any).
+	 */
 	private boolean insert(Action action, List<Action> predecessors, Set<Action> old) {
 		Action anchor = null;
 		for (Action candidate : predecessors) {
@@ -175,8 +176,20 @@ final class ActionLineEditor {
 		if (!indentation.isBlank()) {
 			return false;
 		}
-		replacements.add(new Replacement(node.getEndOffset(), node.getEndOffset(), "\n" + indentation + serializer.serialize(action, FORMATTED).strip()));
+		int lineEnd = endOfLine(node.getEndOffset());
+		int at = lineEnd >= 0 ? lineEnd : node.getEndOffset();
+		replacements.add(new Replacement(at, at, "\n" + indentation + serializer.serialize(action, FORMATTED).strip()));
 		return true;
+	}
+
+	/** Where the line of an action ending at {@code end} ends, if at most a comment follows it there; else -1. */
+	private int endOfLine(int end) {
+		int lineEnd = text.indexOf('\n', end);
+		String rest = (lineEnd < 0 ? text.substring(end) : text.substring(end, lineEnd)).strip();
+		if (rest.isEmpty() || rest.startsWith("//") || rest.startsWith("/*") && rest.endsWith("*/")) {
+			return lineEnd < 0 ? text.length() : lineEnd;
+		}
+		return -1;
 	}
 
 	private String applied() {

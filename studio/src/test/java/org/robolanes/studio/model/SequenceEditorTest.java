@@ -174,6 +174,17 @@ class SequenceEditorTest {
 	}
 
 	@Test
+	void aNewActionGoesAfterTheCommentOnItsPredecessorsLine() {
+		String text = edit(sequence -> {
+			Action open = RobolanesFactory.eINSTANCE.createAction();
+			open.setName("open2");
+			open.setDefinition(action(sequence, "open").getDefinition());
+			sequence.getActions().add(3, open);
+		});
+		assertEquals(SEQUENCE.replace("// then grip\n", "// then grip\n    open2: Gripper.Open()\n"), text);
+	}
+
+	@Test
 	void aDependencyAddedToTheLastActionStaysOnItsLine() {
 		String text = edit(sequence -> action(sequence, "back").getAfter().add(action(sequence, "open")));
 		assertEquals(SEQUENCE.replace("after close\n}", "after close, open\n}"), text);
