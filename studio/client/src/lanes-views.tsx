@@ -60,21 +60,22 @@ export class DependencyEdgeView extends GEdgeView {
         if (context.targetKind === 'hidden' || source === undefined || target === undefined || !(graph instanceof GGraph)) {
             return true;
         }
-        const box = { left: Infinity, top: Infinity, right: -Infinity, bottom: -Infinity };
-        const include = (x: number, y: number, width = 0, height = 0): void => {
-            box.left = Math.min(box.left, x);
-            box.top = Math.min(box.top, y);
-            box.right = Math.max(box.right, x + width);
-            box.bottom = Math.max(box.bottom, y + height);
-        };
-        for (const end of [source, target]) {
-            const at = inGraph(end, graph);
-            include(at.x, at.y, end.size.width, end.size.height);
+        // Plain arithmetic: this runs for every arrow of the diagram on every update.
+        const from = inGraph(source, graph);
+        const to = inGraph(target, graph);
+        let left = Math.min(from.x, to.x);
+        let top = Math.min(from.y, to.y);
+        let right = Math.max(from.x + source.size.width, to.x + target.size.width);
+        let bottom = Math.max(from.y + source.size.height, to.y + target.size.height);
+        for (const point of edge.routingPoints) {
+            left = Math.min(left, point.x);
+            top = Math.min(top, point.y);
+            right = Math.max(right, point.x);
+            bottom = Math.max(bottom, point.y);
         }
-        edge.routingPoints.forEach(point => include(point.x, point.y));
         const width = graph.canvasBounds.width / graph.zoom;
         const height = graph.canvasBounds.height / graph.zoom;
-        return box.left <= graph.scroll.x + width && box.right >= graph.scroll.x && box.top <= graph.scroll.y + height && box.bottom >= graph.scroll.y;
+        return left <= graph.scroll.x + width && right >= graph.scroll.x && top <= graph.scroll.y + height && bottom >= graph.scroll.y;
     }
 
     protected override renderAdditionals(edge: GEdge, segments: Point[], context: RenderingContext): VNode[] {
