@@ -184,6 +184,60 @@ describe('robolanes studio', () => {
         }
     });
 
+    test('on a long sequence edits arrive as patches, and the patched diagram is the one a fresh load draws', async () => {
+        // Sixty actions on two lanes, each after the one before: large enough for patches to pay.
+        const lines = Array.from({ length: 60 }, (_, i) => `    a${i}: ${i % 2 ? 'LeftArm.OpenGripper()' : 'LeftArm.CloseGripper()'}${i ? ` after a${i - 1}` : ''}`);
+        const file = 'service-robot/long.lanes';
+        writeFileSync(join(workspace, file), `sequence Long for ServiceRobot {\n${lines.join('\n')}\n}\n`);
+        // The client's model, element by element: what a fresh load and the patched diagram must agree on
+        // (markers and the classes they add come later, on their own).
+        const model = () => page.evaluate(() => {
+            const elements = [];
+            const walk = (element, parent) => {
+                const { id, type, position, size, text, routingPoints, sourceId, targetId } = element;
+                const cssClasses = element.cssClasses?.filter(c => !['error', 'warning', 'info'].includes(c));
+                if (!type.startsWith('marker')) {
+                    elements.push(JSON.stringify({ id, parent, type, position, size, text, cssClasses, routingPoints, sourceId, targetId }));
+                }
+                (element.children ?? []).forEach(child => walk(child, id));
+            };
+            walk(window.studio.model(), undefined);
+            return elements.sort();
+        });
+        await freshPage();
+        await page.addInitScript(() => {
+            window.patches = 0;
+            const Socket = window.WebSocket;
+            window.WebSocket = class extends Socket {
+                constructor(...args) {
+                    super(...args);
+                    this.addEventListener('message', event => window.patches += String(event.data).includes('"patchModel"') ? 1 : 0);
+                }
+            };
+        });
+        await openDiagram(page, studio.url, file);
+        const edits = [
+            { kind: 'deleteElement', isOperation: true, elementIds: ['action_a30'] },
+            { kind: 'glspUndo' },
+            { kind: 'createEdge', isOperation: true, elementTypeId: 'edge:dependency', sourceElementId: 'action_a2', targetElementId: 'action_a40', args: {} },
+            { kind: 'applyLabelEdit', isOperation: true, labelId: 'action_a10_name', text: 'ten' },
+            { kind: 'deleteElement', isOperation: true, elementIds: ['action_a50', 'dep_a0_a1'] }
+        ];
+        for (const [i, edit] of edits.entries()) {
+            await page.evaluate(action => window.studio.dispatcher.dispatch(action), edit);
+            await page.waitForFunction(count => window.patches >= count, i + 1, { timeout: 10000 });
+        }
+        const patched = await model();
+        assert.ok(patched.some(e => e.includes('"action_ten"')) && !patched.some(e => e.includes('"action_a50"')), 'the edits show');
+        await page.evaluate(() => window.studio.dispatcher.dispatch({ kind: 'saveModel' }));
+        for (let i = 0; i < 100 && !text(file).includes('ten: '); i++) {
+            await page.waitForTimeout(100);
+        }
+        await freshPage();
+        await openDiagram(page, studio.url, file);
+        assert.deepEqual(patched, await model());
+    });
+
     test('create an action in its lane (other lanes refuse it), connect it, delete another, undo, save', async () => {
         const file = 'service-robot/grasp.lanes';
         const original = text(file);

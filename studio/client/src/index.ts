@@ -3,6 +3,7 @@ import 'reflect-metadata';
 import {
     BaseJsonrpcGLSPClient,
     DiagramLoader,
+    EditorContextService,
     GLSPActionDispatcher,
     GLSPClient,
     GLSPWebSocketProvider,
@@ -66,7 +67,8 @@ function openDiagram(name: string): void {
         );
         // Kept for the end-to-end tests and the benchmark, which measure and drive the editor.
         const dispatcher = container.get(GLSPActionDispatcher);
-        (window as unknown as { studio: object }).studio = { container, dispatcher, started };
+        const model = (): unknown => container.get(EditorContextService).modelRoot;
+        (window as unknown as { studio: object }).studio = { container, dispatcher, model, started };
         saveFromAnywhere(() => dispatcher.dispatch(SaveModelAction.create()));
         await container.get(DiagramLoader).load({ requestModelOptions: { isReconnecting } });
         // A margin around the diagram, so that markers on the top-left elements are not cut off.
