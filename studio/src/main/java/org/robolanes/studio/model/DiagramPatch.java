@@ -35,8 +35,9 @@ import org.eclipse.glsp.graph.GraphPackage;
  * @param changed  copies of changed elements, without children
  * @param added    new elements, each with everything inside it
  * @param elements how many elements all of that amounts to
+ * @param diagram  how many elements the new diagram has
  */
-public record DiagramPatch(List<String> removed, List<GModelElement> changed, List<Addition> added, int elements) {
+public record DiagramPatch(List<String> removed, List<GModelElement> changed, List<Addition> added, int elements, int diagram) {
 
 	/** A new element, to be the {@code index}th child of the element {@code parentId}. */
 	public record Addition(String parentId, int index, GModelElement element) {
@@ -47,7 +48,13 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 		forEachInside(shown, element -> builder.old.put(element.getId(), new Shown(element, builder.old.size())));
 		builder.compareChildren(shown, next);
 		builder.collectRemoved(shown);
-		return new DiagramPatch(builder.removed, builder.changed, builder.added, builder.removed.size() + builder.changed.size() + builder.addedElements);
+		return new DiagramPatch(builder.removed, builder.changed, builder.added, builder.removed.size() + builder.changed.size() + builder.addedElements,
+				1 + builder.compared + builder.addedElements);
+	}
+
+	/** Whether sending the patch beats sending the diagram: it is less than half the size. */
+	public boolean isWorthSending() {
+		return elements * 2 < diagram;
 	}
 
 	/** An element of the shown diagram, and its place in document order. */
@@ -63,6 +70,7 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 		private final List<GModelElement> changed = new ArrayList<>();
 		private final List<Addition> added = new ArrayList<>();
 		private int addedElements;
+		private int compared;
 
 		/** Children that stay in the same parent and order are compared; any others count as new. */
 		void compareChildren(GModelElement shown, GModelElement next) {
@@ -75,6 +83,7 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 				if (previous != null && previous.element().getParent() == shown && previous.place() > lastPlace
 						&& previous.element().eClass() == child.eClass() && Objects.equals(previous.element().getType(), child.getType())) {
 					lastPlace = previous.place();
+					compared++;
 					if (!sameOwnProperties(previous.element(), child)) {
 						changed.add(withoutChildren(child));
 					}
@@ -135,8 +144,8 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 		}
 	}
 
-	/** How many elements there are in a diagram or part of one, itself included. */
-	public static int size(GModelElement element) {
+	/** How many elements there are in a part of a diagram, itself included. */
+	private static int size(GModelElement element) {
 		int[] count = { 1 };
 		forEachInside(element, inside -> count[0]++);
 		return count[0];

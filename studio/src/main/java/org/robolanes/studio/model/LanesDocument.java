@@ -103,13 +103,14 @@ public final class LanesDocument {
 	 * cannot.
 	 */
 	public void setText(String newText) {
+		// An edit not yet parsed has changed the model: the region that differs is found from its text.
 		ensureParsed();
 		text = newText;
 		ensureParsed();
 	}
 
-	/** Parses the part of the text that differs from what the resource was parsed from. */
-	private void ensureParsed() {
+	/** Parses the part of the text that differs from what the resource was parsed from, if any. */
+	void ensureParsed() {
 		if (parsedText.equals(text)) {
 			return;
 		}
@@ -123,21 +124,24 @@ public final class LanesDocument {
 			end++;
 		}
 		resource.update(start, parsedText.length() - start - end, text.substring(start, text.length() - end));
-		EcoreUtil.resolveAll(resource);
-		parsedText = text;
-		version++;
+		parsed();
 	}
 
 	/** Parses all of the text again: the model is as the text says, whatever was done to it. */
 	public void reparse() {
 		try {
 			resource.reparse(text);
-			EcoreUtil.resolveAll(resource);
-			parsedText = text;
-			version++;
+			parsed();
 		} catch (IOException cannotHappen) {
 			throw new IllegalStateException("Re-parsing text in memory failed", cannotHappen);
 		}
+	}
+
+	/** The resource now holds the model of the text: its references are resolved once, here. */
+	private void parsed() {
+		EcoreUtil.resolveAll(resource);
+		parsedText = text;
+		version++;
 	}
 
 	/** The diagnostics of the current text, exactly those of {@code robolanes validate}. */

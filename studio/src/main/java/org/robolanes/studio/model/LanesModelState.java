@@ -64,7 +64,7 @@ public class LanesModelState extends DefaultGModelState {
 
 	/** The elements of the parsed model (an operation must not act on elements a parse has replaced). */
 	private Elements elements() {
-		document.resource();
+		document.ensureParsed();
 		if (elements == null || elements.version() != document.version()) {
 			Map<String, Action> actions = new HashMap<>();
 			Map<String, Action[]> dependencies = new HashMap<>();

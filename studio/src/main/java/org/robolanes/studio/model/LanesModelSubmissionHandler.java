@@ -31,7 +31,7 @@ public class LanesModelSubmissionHandler extends ModelSubmissionHandler {
 		for (int i = 0; i < actions.size(); i++) {
 			if (actions.get(i) instanceof UpdateModelAction && shown != null) {
 				DiagramPatch patch = DiagramPatch.between(shown, next);
-				if (patch.elements() * 2 < DiagramPatch.size(next)) {
+				if (patch.isWorthSending()) {
 					actions.set(i, new PatchModelAction(patch));
 				}
 			}

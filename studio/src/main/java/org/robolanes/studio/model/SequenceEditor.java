@@ -27,7 +27,7 @@ public final class SequenceEditor {
 	 * the old one again ({@link LanesDocument#reparse}).
 	 */
 	public static String edit(LanesDocument document, Consumer<Sequence> change) {
-		document.resource();
+		document.ensureParsed();
 		return ActionLineEditor.edit(document, change).orElseGet(() -> serialized(document, change));
 	}
 

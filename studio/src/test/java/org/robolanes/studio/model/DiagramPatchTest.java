@@ -39,6 +39,7 @@ class DiagramPatchTest {
 	void theSameDiagramNeedsNothing() {
 		DiagramPatch patch = DiagramPatch.between(diagram("lane", 10, 100), diagram("lane", 10, 100));
 		assertEquals(0, patch.elements());
+		assertEquals(8, patch.diagram());
 	}
 
 	@Test
@@ -70,5 +71,6 @@ class DiagramPatchTest {
 		assertEquals(List.of("lane_a:1:x1", "lanes:2:x0_x1"),
 				patch.added().stream().map(a -> a.parentId() + ":" + a.index() + ":" + a.element().getId()).toList());
 		assertEquals(3, patch.elements());
+		assertEquals(8, patch.diagram());
 	}
 }

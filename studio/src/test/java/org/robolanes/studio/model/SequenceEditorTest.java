@@ -79,6 +79,14 @@ class SequenceEditorTest {
 		};
 	}
 
+	/** A new action calling Gripper.Open(), not yet in the sequence. */
+	private Action newOpen(Sequence sequence, String name) {
+		Action open = RobolanesFactory.eINSTANCE.createAction();
+		open.setName(name);
+		open.setDefinition(action(sequence, "open").getDefinition());
+		return open;
+	}
+
 	private Action action(Sequence sequence, String name) {
 		return sequence.getActions().stream().filter(a -> a.getName().equals(name)).findFirst().orElseThrow();
 	}
@@ -164,10 +172,7 @@ class SequenceEditorTest {
 	void twoNewActionsFollowTheirPredecessorsInOrder() {
 		String text = edit(sequence -> {
 			for (String name : List.of("open2", "open3")) {
-				Action open = RobolanesFactory.eINSTANCE.createAction();
-				open.setName(name);
-				open.setDefinition(action(sequence, "open").getDefinition());
-				sequence.getActions().add(2, open);
+				sequence.getActions().add(2, newOpen(sequence, name));
 			}
 		});
 		assertEquals(SEQUENCE.replace("open:  Gripper.Open()\n", "open:  Gripper.Open()\n    open3: Gripper.Open()\n    open2: Gripper.Open()\n"), text);
@@ -175,12 +180,7 @@ class SequenceEditorTest {
 
 	@Test
 	void aNewActionGoesAfterTheCommentOnItsPredecessorsLine() {
-		String text = edit(sequence -> {
-			Action open = RobolanesFactory.eINSTANCE.createAction();
-			open.setName("open2");
-			open.setDefinition(action(sequence, "open").getDefinition());
-			sequence.getActions().add(3, open);
-		});
+		String text = edit(sequence -> sequence.getActions().add(3, newOpen(sequence, "open2")));
 		assertEquals(SEQUENCE.replace("// then grip\n", "// then grip\n    open2: Gripper.Open()\n"), text);
 	}
 
