@@ -23,12 +23,11 @@ abstract class SequenceEditHandler<O extends Operation> extends BasicOperationHa
 	protected Optional<Command> edit(String label, Consumer<Sequence> change) {
 		LanesDocument document = state.document();
 		String before = document.text();
-		String after = SequenceEditor.edit(document, change);
-		if (after.equals(before)) {
-			document.reparse();
+		SequenceEditor.Edit edit = SequenceEditor.edit(document, change);
+		if (edit.text().equals(before)) {
+			edit.revert();
 			return doNothing();
 		}
-		// The command's execute() parses the new text, replacing the model the change touched.
-		return Optional.of(new TextCommand(label, document, before, after));
+		return Optional.of(new TextCommand(label, document, before, edit));
 	}
 }

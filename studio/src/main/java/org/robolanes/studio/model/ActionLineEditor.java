@@ -2,6 +2,7 @@ package org.robolanes.studio.model;
 
 import java.util.ArrayList;
 import java.util.Comparator;
+import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -19,7 +20,10 @@ import org.eclipse.emf.ecore.change.ChangeDescription;
 import org.eclipse.emf.ecore.change.FeatureChange;
 import org.eclipse.emf.ecore.change.util.ChangeRecorder;
 import org.eclipse.xtext.EcoreUtil2;
+import org.eclipse.xtext.conversion.IValueConverterService;
 import org.eclipse.xtext.nodemodel.ICompositeNode;
+import org.eclipse.xtext.nodemodel.ILeafNode;
+import org.eclipse.xtext.nodemodel.INode;
 import org.eclipse.xtext.nodemodel.util.NodeModelUtils;
 import org.eclipse.xtext.resource.SaveOptions;
 import org.eclipse.xtext.serializer.ISerializer;
@@ -52,15 +56,17 @@ final class ActionLineEditor {
 
 	private final String text;
 	private final ISerializer serializer;
+	private final IValueConverterService converter;
 	private final List<Replacement> replacements = new ArrayList<>();
 
 	private ActionLineEditor(String text) {
 		this.text = text;
 		this.serializer = LanesLanguage.injector().getInstance(ISerializer.class);
+		this.converter = LanesLanguage.injector().getInstance(IValueConverterService.class);
 	}
 
-	/** The text after {@code change}, or empty with the model as it was. */
-	static Optional<String> edit(LanesDocument document, Consumer<Sequence> change) {
+	/** The edit {@code change} makes, or empty with the model as it was. */
+	static Optional<SequenceEditor.Edit> edit(LanesDocument document, Consumer<Sequence> change) {
 		Sequence sequence = document.sequence();
 		List<Action> before = List.copyOf(sequence.getActions());
 		ChangeRecorder recorder = new ChangeRecorder(sequence);
@@ -75,8 +81,9 @@ final class ActionLineEditor {
 		}
 		if (edited.isEmpty()) {
 			description.apply();
+			return Optional.empty();
 		}
-		return edited;
+		return Optional.of(new SequenceEditor.Edit(edited.get(), description));
 	}
 
 	private Optional<String> apply(Sequence sequence, List<Action> before, EMap<EObject, EList<FeatureChange>> changes) {
@@ -87,6 +94,9 @@ final class ActionLineEditor {
 			return Optional.empty();
 		}
 		Set<Action> changed = new LinkedHashSet<>();
+		// Actions whose only change is to their after list, with the list as it was.
+		Map<Action, List<?>> afterOnly = new HashMap<>();
+		Set<Action> wholly = new HashSet<>();
 		for (Map.Entry<EObject, EList<FeatureChange>> entry : changes) {
 			EObject object = entry.getKey();
 			if (object == sequence) {
@@ -101,13 +111,20 @@ final class ActionLineEditor {
 			}
 			if (kept.contains(action) && old.contains(action)) {
 				changed.add(action);
-				if (action == object && entry.getValue().stream().anyMatch(c -> c.getFeature() == RobolanesPackage.Literals.NAMED_ELEMENT__NAME)) {
+				List<FeatureChange> own = entry.getValue();
+				if (action == object && own.size() == 1 && own.get(0).getFeature() == RobolanesPackage.Literals.ACTION__AFTER) {
+					afterOnly.put(action, (List<?>) own.get(0).getValue());
+				} else {
+					wholly.add(action);
+				}
+				if (action == object && own.stream().anyMatch(c -> c.getFeature() == RobolanesPackage.Literals.NAMED_ELEMENT__NAME)) {
 					after.stream().filter(other -> other.getAfter().contains(action)).forEach(changed::add);
 				}
 			}
 		}
 		for (Action action : changed) {
-			if (!replace(action)) {
+			boolean done = !wholly.contains(action) && editAfter(action, afterOnly.getOrDefault(action, action.getAfter()));
+			if (!done && !replace(action)) {
 				return Optional.empty();
 			}
 		}
@@ -137,6 +154,72 @@ final class ActionLineEditor {
 		}
 		replacements.add(new Replacement(node.getOffset(), node.getEndOffset(), serialized.substring(leading.length()).stripTrailing()));
 		return true;
+	}
+
+	/**
+	 * Rewrites only the action's after list, when that is all that changed (a dependency added or
+	 * removed, an action it names renamed): the names that stay keep their text and the separators
+	 * between them, comments included. The serializer, which this spares, was most of a delete's time.
+	 * False when the list is beyond this (an entry twice, entries reordered).
+	 */
+	private boolean editAfter(Action action, List<?> oldAfter) {
+		List<Action> newAfter = action.getAfter();
+		List<INode> names = NodeModelUtils.findNodesForFeature(action, RobolanesPackage.Literals.ACTION__AFTER);
+		if (names.size() != oldAfter.size() || Set.copyOf(oldAfter).size() != oldAfter.size() || Set.copyOf(newAfter).size() != newAfter.size()
+				|| !oldAfter.stream().filter(newAfter::contains).toList().equals(newAfter.stream().filter(oldAfter::contains).toList())) {
+			return false;
+		}
+		ICompositeNode node = NodeModelUtils.getNode(action);
+		ILeafNode keyword = names.isEmpty() ? null : keywordBefore(node, names.get(0));
+		if (node == null || !names.isEmpty() && (keyword == null || !"after".equals(keyword.getText()))) {
+			return false;
+		}
+		if (newAfter.isEmpty()) {
+			if (keyword != null) {
+				int start = keyword.getOffset();
+				while (start > 0 && Character.isWhitespace(text.charAt(start - 1))) {
+					start--;
+				}
+				replacements.add(new Replacement(start, names.get(names.size() - 1).getEndOffset(), ""));
+			}
+			return true;
+		}
+		StringBuilder clause = new StringBuilder("after");
+		// The old list's index of the last old entry written, -1 for the keyword.
+		int lastOld = -1;
+		for (int i = 0; i < newAfter.size(); i++) {
+			Action entry = newAfter.get(i);
+			int at = oldAfter.indexOf(entry);
+			if (at >= 0 && at == lastOld + 1 && (at > 0 || i == 0)) {
+				clause.append(text, at == 0 ? keyword.getEndOffset() : names.get(at - 1).getEndOffset(), names.get(at).getOffset());
+			} else {
+				clause.append(i == 0 ? " " : ", ");
+			}
+			String written = at >= 0 ? text.substring(names.get(at).getOffset(), names.get(at).getEndOffset()) : null;
+			clause.append(written != null && entry.getName().equals(converter.toValue(written, "ID", names.get(at))) ? written
+					: converter.toString(entry.getName(), "ID"));
+			lastOld = at >= 0 ? at : lastOld;
+		}
+		if (keyword == null) {
+			replacements.add(new Replacement(node.getEndOffset(), node.getEndOffset(), " " + clause));
+		} else {
+			replacements.add(new Replacement(keyword.getOffset(), names.get(names.size() - 1).getEndOffset(), clause.toString()));
+		}
+		return true;
+	}
+
+	/** The last token before {@code name} in the action's text (not a space or a comment). */
+	private static ILeafNode keywordBefore(ICompositeNode action, INode name) {
+		ILeafNode last = null;
+		for (ILeafNode leaf : action.getLeafNodes()) {
+			if (leaf.getOffset() >= name.getOffset()) {
+				break;
+			}
+			if (!leaf.isHidden()) {
+				last = leaf;
+			}
+		}
+		return last;
 	}
 
 	/** Removes the action's line: its indentation, itself, and a comment after it on that line. */

@@ -10,6 +10,7 @@ import java.time.format.DateTimeFormatter;
 import java.util.List;
 
 import org.eclipse.emf.common.util.URI;
+import org.eclipse.emf.ecore.EObject;
 import org.eclipse.emf.ecore.util.EcoreUtil;
 import org.eclipse.xtext.resource.XtextResource;
 import org.eclipse.xtext.resource.XtextResourceSet;
@@ -26,37 +27,42 @@ import org.robolanes.studio.files.AtomicFile;
  * and the model is parsed again from it, right away or, after an edit, once the diagram is out;
  * undo swaps the text back. What the file held when it was
  * last read or written is remembered, to notice when someone else changes it.
+ * <p>
+ * Two resources take turns, each in a resource set of its own: the current one, and a spare that
+ * holds the model of the text before. A new text is parsed into the spare, which then becomes current;
+ * so undo, and redo after it, find their text parsed already, where a parse (with the linking and
+ * resolving of every reference after it) was most of their time in a long sequence.
  */
 public final class LanesDocument {
 
 	private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss-SSS");
 
 	private final Path file;
-	private final XtextResource resource;
+	private ParsedText current;
+	/** The model of another text (the one before, usually), or null until a second text is parsed. */
+	private ParsedText spare;
 	private String text;
-	/** The text the resource was last parsed from: it differs from {@link #text} after {@link #edited}. */
-	private String parsedText;
+	/** An edit made to the current model whose text is not parsed yet, or null: {@link #edited}. */
+	private SequenceEditor.Edit unparsed;
 	/** Counts the changes of the model, so that what refers to its elements knows when to look again. */
 	private int version;
 	private String savedText;
 	private FileTime savedStamp;
 
-	private LanesDocument(Path file, XtextResource resource, String text, FileTime stamp) {
+	private LanesDocument(Path file, ParsedText current, FileTime stamp) {
 		this.file = file;
-		this.resource = resource;
-		this.text = text;
-		this.parsedText = text;
+		this.current = current;
+		this.text = current.text;
 		this.savedText = text;
 		this.savedStamp = stamp;
 	}
 
-	/** Reads the file into a new resource of the given resource set (which sees the robot classes beside it). */
-	public static LanesDocument open(Path file, XtextResourceSet resourceSet) throws IOException {
+	/** Reads the file into a new resource set (which sees the robot classes beside it). */
+	public static LanesDocument open(Path file) throws IOException {
 		String text = Files.readString(file, StandardCharsets.UTF_8);
-		XtextResource resource = (XtextResource) resourceSet.createResource(URI.createFileURI(file.toAbsolutePath().normalize().toString()));
-		resource.reparse(text);
-		EcoreUtil.resolveAll(resource);
-		return new LanesDocument(file, resource, text, Files.getLastModifiedTime(file));
+		ParsedText parsed = new ParsedText(file);
+		parsed.parse(text);
+		return new LanesDocument(file, parsed, Files.getLastModifiedTime(file));
 	}
 
 	public Path file() {
@@ -70,7 +76,7 @@ public final class LanesDocument {
 	/** The resource, parsed from the current text (its node model is needed for positions in the text). */
 	public XtextResource resource() {
 		ensureParsed();
-		return resource;
+		return current.resource;
 	}
 
 	/** Changes whenever the model does: elements looked up in an older version may be gone. */
@@ -83,65 +89,91 @@ public final class LanesDocument {
 	 * the edited model, which says what the text says, before that text is parsed.
 	 */
 	public Sequence sequence() {
-		return resource.getContents().isEmpty() ? null : (Sequence) resource.getContents().get(0);
+		List<EObject> contents = current.resource.getContents();
+		return contents.isEmpty() ? null : (Sequence) contents.get(0);
 	}
 
 	/**
-	 * Takes the text of an edit whose model change has already been made ({@link SequenceEditor}'s):
-	 * the model says what the text says, so parsing it can wait until positions in the text are
-	 * needed ({@link #resource()}, {@link #validate}), which is after the edit's diagram has gone to
-	 * the client.
+	 * Takes an edit already made to the model ({@link SequenceEditor}'s): the model says what its text
+	 * says, so parsing that text can wait until positions in it are needed ({@link #resource()},
+	 * {@link #validate}), which is after the edit's diagram has gone to the client.
 	 */
-	public void edited(String newText) {
-		text = newText;
+	public void edited(SequenceEditor.Edit edit) {
+		unparsed = edit;
+		text = edit.text();
 		version++;
 	}
 
-	/**
-	 * Replaces the text and parses it again: only the part that differs, where Xtext's partial parser
-	 * can (a diagram edit usually changes a line or two of a long file); it parses everything when it
-	 * cannot.
-	 */
+	/** Replaces the text and parses it, unless the spare holds its model already (an undo, a redo). */
 	public void setText(String newText) {
-		// An edit not yet parsed has changed the model: the region that differs is found from its text.
 		ensureParsed();
-		text = newText;
-		ensureParsed();
+		if (!newText.equals(text)) {
+			text = newText;
+			parseIntoSpare();
+		}
 	}
 
-	/** Parses the part of the text that differs from what the resource was parsed from, if any. */
+	/**
+	 * Parses the text of an edit not parsed yet. The edited model is taken back to the text it was
+	 * parsed from and kept as the spare, the model the edit's undo needs.
+	 */
 	void ensureParsed() {
-		if (parsedText.equals(text)) {
-			return;
-		}
-		int start = 0;
-		int shorter = Math.min(parsedText.length(), text.length());
-		while (start < shorter && parsedText.charAt(start) == text.charAt(start)) {
-			start++;
-		}
-		int end = 0;
-		while (end < shorter - start && parsedText.charAt(parsedText.length() - 1 - end) == text.charAt(text.length() - 1 - end)) {
-			end++;
-		}
-		resource.update(start, parsedText.length() - start - end, text.substring(start, text.length() - end));
-		parsed();
-	}
-
-	/** Parses all of the text again: the model is as the text says, whatever was done to it. */
-	public void reparse() {
-		try {
-			resource.reparse(text);
-			parsed();
-		} catch (IOException cannotHappen) {
-			throw new IllegalStateException("Re-parsing text in memory failed", cannotHappen);
+		if (unparsed != null) {
+			unparsed.revert();
+			unparsed = null;
+			parseIntoSpare();
 		}
 	}
 
-	/** The resource now holds the model of the text: its references are resolved once, here. */
-	private void parsed() {
-		EcoreUtil.resolveAll(resource);
-		parsedText = text;
+	private void parseIntoSpare() {
+		ParsedText next = spare != null ? spare : new ParsedText(file);
+		next.parse(text);
+		spare = current;
+		current = next;
 		version++;
+	}
+
+	/** A resource and the text its model was parsed from. */
+	private static final class ParsedText {
+		private final XtextResource resource;
+		/** Null before the first parse. */
+		private String text;
+
+		ParsedText(Path file) {
+			XtextResourceSet resourceSet = LanesLanguage.injector().getInstance(XtextResourceSet.class);
+			resource = (XtextResource) resourceSet.createResource(URI.createFileURI(file.toAbsolutePath().normalize().toString()));
+		}
+
+		/**
+		 * Parses only the part of the new text that differs from the old, where Xtext's partial parser
+		 * can (a diagram edit usually changes a line or two of a long file); it parses everything when
+		 * it cannot. The references are resolved once, here.
+		 */
+		void parse(String newText) {
+			if (newText.equals(text)) {
+				return;
+			}
+			if (text == null) {
+				try {
+					resource.reparse(newText);
+				} catch (IOException cannotHappen) {
+					throw new IllegalStateException("Parsing text in memory failed", cannotHappen);
+				}
+			} else {
+				int start = 0;
+				int shorter = Math.min(text.length(), newText.length());
+				while (start < shorter && text.charAt(start) == newText.charAt(start)) {
+					start++;
+				}
+				int end = 0;
+				while (end < shorter - start && text.charAt(text.length() - 1 - end) == newText.charAt(newText.length() - 1 - end)) {
+					end++;
+				}
+				resource.update(start, text.length() - start - end, newText.substring(start, newText.length() - end));
+			}
+			EcoreUtil.resolveAll(resource);
+			text = newText;
+		}
 	}
 
 	/** The diagnostics of the current text, exactly those of {@code robolanes validate}. */

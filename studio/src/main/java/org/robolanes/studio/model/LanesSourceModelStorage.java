@@ -11,7 +11,6 @@ import org.eclipse.glsp.server.features.core.model.SourceModelStorage;
 import org.eclipse.glsp.server.types.GLSPServerException;
 import org.eclipse.glsp.server.types.Severity;
 import org.eclipse.glsp.server.utils.ClientOptionsUtil;
-import org.eclipse.xtext.resource.XtextResourceSet;
 import org.robolanes.studio.launch.StudioWorkspace;
 
 import com.google.inject.Inject;
@@ -38,7 +37,7 @@ public class LanesSourceModelStorage implements SourceModelStorage {
 		Path file = workspace.resolve(name).orElseThrow(
 				() -> new GLSPServerException("Refused: '" + name + "' is not a sequence file (.lanes) in " + workspace.root() + "."));
 		try {
-			state.setDocument(LanesDocument.open(file, LanesLanguage.injector().getInstance(XtextResourceSet.class)));
+			state.setDocument(LanesDocument.open(file));
 		} catch (IOException unreadable) {
 			throw new GLSPServerException("Cannot read " + name + ": " + unreadable.getMessage(), unreadable);
 		}

@@ -5,6 +5,8 @@ import java.util.Comparator;
 import java.util.List;
 import java.util.function.Consumer;
 
+import org.eclipse.emf.ecore.change.ChangeDescription;
+import org.eclipse.emf.ecore.change.util.ChangeRecorder;
 import org.eclipse.xtext.formatting2.regionaccess.ITextReplacement;
 import org.eclipse.xtext.ide.serializer.IChangeSerializer;
 import org.eclipse.xtext.ide.serializer.ITextDocumentChange;
@@ -22,16 +24,25 @@ public final class SequenceEditor {
 	}
 
 	/**
-	 * The text of the document after {@code change}. The document's model is changed on the way, so
-	 * the caller must hand the returned text to the document ({@link LanesDocument#edited}) or parse
-	 * the old one again ({@link LanesDocument#reparse}).
+	 * A change made to the document's model, and the text of the document after it. The caller hands
+	 * it to the document ({@link LanesDocument#edited}) or reverts it.
 	 */
-	public static String edit(LanesDocument document, Consumer<Sequence> change) {
+	public record Edit(String text, ChangeDescription modelBefore) {
+
+		/** Takes the model back to what it was before the change. */
+		public void revert() {
+			modelBefore.apply();
+		}
+	}
+
+	/** Makes {@code change} to the document's model and says what the text becomes. */
+	public static Edit edit(LanesDocument document, Consumer<Sequence> change) {
 		document.ensureParsed();
 		return ActionLineEditor.edit(document, change).orElseGet(() -> serialized(document, change));
 	}
 
-	private static String serialized(LanesDocument document, Consumer<Sequence> change) {
+	private static Edit serialized(LanesDocument document, Consumer<Sequence> change) {
+		ChangeRecorder recorder = new ChangeRecorder(document.sequence());
 		IChangeSerializer serializer = LanesLanguage.injector().getInstance(IChangeSerializer.class);
 		serializer.addModification(document.resource(), resource -> change.accept((Sequence) resource.getContents().get(0)));
 		List<ITextReplacement> replacements = new ArrayList<>();
@@ -46,6 +57,8 @@ public final class SequenceEditor {
 		for (ITextReplacement replacement : replacements) {
 			text.replace(replacement.getOffset(), replacement.getEndOffset(), replacement.getReplacementText());
 		}
-		return text.toString();
+		ChangeDescription modelBefore = recorder.endRecording();
+		recorder.dispose();
+		return new Edit(text.toString(), modelBefore);
 	}
 }

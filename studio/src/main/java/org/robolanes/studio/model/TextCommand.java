@@ -4,19 +4,20 @@ import org.eclipse.emf.common.command.AbstractCommand;
 
 /**
  * One edit of the diagram on GLSP's command stack: the document's text before and after. Undo and
- * redo swap the text and parse it again, which is exactly right whatever the edit was.
+ * redo swap the text (the document has its model ready, or parses it), which is exactly right
+ * whatever the edit was.
  */
 public final class TextCommand extends AbstractCommand {
 
 	private final LanesDocument document;
 	private final String before;
-	private final String after;
+	private final SequenceEditor.Edit edit;
 
-	public TextCommand(String label, LanesDocument document, String before, String after) {
+	public TextCommand(String label, LanesDocument document, String before, SequenceEditor.Edit edit) {
 		super(label);
 		this.document = document;
 		this.before = before;
-		this.after = after;
+		this.edit = edit;
 	}
 
 	@Override
@@ -27,7 +28,7 @@ public final class TextCommand extends AbstractCommand {
 	/** The edit has changed the model already (see {@link SequenceEditor}): only the text is taken. */
 	@Override
 	public void execute() {
-		document.edited(after);
+		document.edited(edit);
 	}
 
 	@Override
@@ -37,6 +38,6 @@ public final class TextCommand extends AbstractCommand {
 
 	@Override
 	public void redo() {
-		document.setText(after);
+		document.setText(edit.text());
 	}
 }

@@ -10,7 +10,6 @@ import java.nio.file.Path;
 import java.util.concurrent.CompletableFuture;
 import java.util.stream.Stream;
 
-import org.eclipse.xtext.resource.XtextResourceSet;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -33,7 +32,7 @@ class ConcurrentSaveTest {
 	void open() throws IOException {
 		Files.writeString(folder.resolve("arm.robotclass"), ROBOT_CLASS);
 		file = Files.writeString(folder.resolve("pick.lanes"), SEQUENCE);
-		document = LanesDocument.open(file, LanesLanguage.injector().getInstance(XtextResourceSet.class));
+		document = LanesDocument.open(file);
 	}
 
 	@AfterEach

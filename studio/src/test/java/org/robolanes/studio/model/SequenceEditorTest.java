@@ -1,15 +1,16 @@
 package org.robolanes.studio.model;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 
-import org.eclipse.xtext.resource.XtextResourceSet;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -61,13 +62,11 @@ class SequenceEditorTest {
 		Files.writeString(folder.resolve("arm.robotclass"), ROBOT_CLASS);
 		Path file = folder.resolve("pick.lanes");
 		Files.writeString(file, SEQUENCE);
-		XtextResourceSet resourceSet = LanesLanguage.injector().getInstance(XtextResourceSet.class);
-		resourceSet.getResource(org.eclipse.emf.common.util.URI.createFileURI(folder.resolve("arm.robotclass").toString()), true);
-		document = LanesDocument.open(file, resourceSet);
+		document = LanesDocument.open(file);
 	}
 
 	private String edit(Consumer<Sequence> change) {
-		return SequenceEditor.edit(document, change);
+		return SequenceEditor.edit(document, change).text();
 	}
 
 	/** Deletes an action and the dependencies on it, as the diagram's delete does. */
@@ -122,6 +121,26 @@ class SequenceEditorTest {
 	void removingTheLastDependencyKeepsTheCommentAfterIt() {
 		String text = edit(sequence -> action(sequence, "close").getAfter().remove(1));
 		assertEquals(SEQUENCE.replace("after go, open // then grip", "after go // then grip"), text);
+	}
+
+	@Test
+	void removingTheFirstDependencyKeepsTheOthersAsWritten() {
+		document.setText(SEQUENCE.replace("after go, open", "after go, open ,back"));
+		String text = edit(sequence -> action(sequence, "close").getAfter().remove(0));
+		assertEquals(SEQUENCE.replace("after go, open", "after open ,back"), text);
+	}
+
+	@Test
+	void aDependencyAddedToAListKeepsTheCommentsWithinIt() {
+		document.setText(SEQUENCE.replace("after go, open", "after go, /* both */ open"));
+		String text = edit(sequence -> action(sequence, "close").getAfter().add(1, action(sequence, "back")));
+		assertEquals(SEQUENCE.replace("after go, open", "after go, back, /* both */ open"), text);
+	}
+
+	@Test
+	void dependenciesReorderedAreWrittenAnew() {
+		String text = edit(sequence -> action(sequence, "close").getAfter().move(0, 1));
+		assertEquals(SEQUENCE.replace("after go, open", "after open, go"), text);
 	}
 
 	@Test
@@ -204,7 +223,7 @@ class SequenceEditorTest {
 	@Test
 	void editsOfWholeActionsNeedNoChangeSerializer() {
 		assertEquals(SEQUENCE.replace("go:    Base", "drive:    Base").replace("after go,", "after drive,"),
-				ActionLineEditor.edit(document, sequence -> action(sequence, "go").setName("drive")).orElseThrow());
+				ActionLineEditor.edit(document, sequence -> action(sequence, "go").setName("drive")).orElseThrow().text());
 	}
 
 	@Test
@@ -214,27 +233,47 @@ class SequenceEditorTest {
 	}
 
 	@Test
-	void afterEditsParsedInPartsTheModelIsWhatTheWholeTextSays() throws IOException {
+	void afterEditsUndoAndRedoTheModelIsWhatTheWholeTextSays() throws IOException {
 		Consumer<Sequence> addAfter = sequence -> action(sequence, "open").getAfter().add(action(sequence, "go"));
 		Consumer<Sequence> rename = sequence -> action(sequence, "close").setName("grip");
 		Consumer<Sequence> delete = deleting("go");
-		String before = document.text();
+		List<String> texts = new ArrayList<>(List.of(document.text()));
 		for (Consumer<Sequence> change : List.of(addAfter, rename, delete)) {
-			document.setText(edit(change));
+			document.edited(SequenceEditor.edit(document, change));
+			texts.add(document.text());
 		}
-		String edited = document.text();
-		document.setText(before);
-		document.setText(edited);
-		Path file = folder.resolve("whole.lanes");
-		Files.writeString(file, edited);
-		LanesDocument whole = LanesDocument.open(file, document.resource().getResourceSet() instanceof XtextResourceSet set ? set : null);
-		assertEquals(outline(whole.sequence()), outline(document.sequence()));
-		assertEquals(List.of("open after ", "grip after open", "back after grip"), outline(document.sequence()).subList(0, 3));
+		for (int undo = texts.size() - 2; undo >= 0; undo--) {
+			document.setText(texts.get(undo));
+			assertEquals(outlineOfWhole(texts.get(undo)), outline(document.sequence()), "after undo to version " + undo);
+		}
+		for (int redo = 1; redo < texts.size(); redo++) {
+			document.setText(texts.get(redo));
+			assertEquals(outlineOfWhole(texts.get(redo)), outline(document.sequence()), "after redo to version " + redo);
+		}
+		assertEquals(List.of("open: Gripper.Open after ", "grip: Gripper.Close after open", "back: Base.MoveTo after grip"),
+				outline(document.sequence()).subList(0, 3));
+	}
+
+	@Test
+	void undoingAnEditTakesBackTheModelParsedBeforeIt() throws IOException {
+		Sequence before = document.sequence();
+		document.edited(SequenceEditor.edit(document, deleting("open")));
+		document.resource();
+		assertEquals(List.of("go", "close", "back"), document.sequence().getActions().stream().map(Action::getName).toList());
+		document.setText(SEQUENCE);
+		assertSame(before, document.sequence());
+		assertEquals(outlineOfWhole(SEQUENCE), outline(document.sequence()));
+	}
+
+	/** The outline of the model a document parsed from {@code text} as a whole has. */
+	private List<String> outlineOfWhole(String text) throws IOException {
+		Path file = Files.writeString(folder.resolve("whole.lanes"), text);
+		return outline(LanesDocument.open(file).sequence());
 	}
 
 	/** Each action with its call and what it comes after, as resolved in the model. */
 	private static List<String> outline(Sequence sequence) {
-		return sequence.getActions().stream().map(a -> a.getName() + " after " + String.join(", ", a.getAfter().stream().map(Action::getName).toList()))
-				.toList();
+		return sequence.getActions().stream().map(a -> a.getName() + ": " + a.getDefinition().getResource().getName() + "." + a.getDefinition().getName()
+				+ " after " + String.join(", ", a.getAfter().stream().map(Action::getName).toList())).toList();
 	}
 }
