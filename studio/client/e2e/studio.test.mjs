@@ -238,6 +238,29 @@ describe('robolanes studio', () => {
         assert.deepEqual(patched, await model());
     });
 
+    test('of many variables only the lines on screen are drawn, and the others once scrolled to', async () => {
+        const variables = Array.from({ length: 200 }, (_, i) => `    var v${i}: int = ${i}`);
+        const file = 'service-robot/many-variables.lanes';
+        writeFileSync(join(workspace, file), `sequence Many for ServiceRobot {\n${variables.join('\n')}\n    open: LeftArm.OpenGripper()\n}\n`);
+        await freshPage();
+        await openDiagram(page, studio.url, file);
+        const lines = visible('[data-svg-metadata-type="label:variable"]');
+        await page.locator(byId('variable_v0')).waitFor();
+        const drawn = await page.locator(lines).count();
+        assert.ok(drawn >= 8 && drawn < 200, `${drawn} of 200 variable lines drawn`);
+        assert.equal(await page.locator(byId('variable_v199')).count(), 0);
+        // Scroll right to the last column: its lines appear, the first column's go.
+        const last = await page.evaluate(() => {
+            const panel = window.studio.model().children.find(child => child.id === 'variables');
+            return panel.children.find(child => child.id === 'variable_v199').position.x + panel.position.x;
+        });
+        await page.evaluate(x => window.studio.dispatcher.dispatch({ kind: 'viewport', elementId: 'lanes',
+            newViewport: { scroll: { x: x - 200, y: 0 }, zoom: 1 }, animate: false }), last);
+        await page.locator(byId('variable_v199')).waitFor();
+        assert.equal(await page.locator(byId('variable_v0')).count(), 0);
+        assert.match(await page.locator(byId('variable_v199')).textContent(), /v199: int = 199/);
+    });
+
     test('create an action in its lane (other lanes refuse it), connect it, delete another, undo, save', async () => {
         const file = 'service-robot/grasp.lanes';
         const original = text(file);

@@ -5,6 +5,7 @@ import {
     GEdgeView,
     GGraph,
     GGraphView,
+    GLabel,
     GModelElement,
     GNode,
     Point,
@@ -18,6 +19,8 @@ import { injectable } from 'inversify';
 import { VNode } from 'snabbdom';
 
 const HEADER_WIDTH = 130;
+/** The variables panel's line height (the server's LanesGModelFactory.VARIABLES_LINE). */
+const LINE_HEIGHT = 18;
 
 /**
  * The diagram. Sprotty's graph view routes every edge of the model up front, to find where edges
@@ -73,9 +76,7 @@ export class DependencyEdgeView extends GEdgeView {
             right = Math.max(right, point.x);
             bottom = Math.max(bottom, point.y);
         }
-        const width = graph.canvasBounds.width / graph.zoom;
-        const height = graph.canvasBounds.height / graph.zoom;
-        return left <= graph.scroll.x + width && right >= graph.scroll.x && top <= graph.scroll.y + height && bottom >= graph.scroll.y;
+        return meetsViewport(graph, left, top, right, bottom);
     }
 
     protected override renderAdditionals(edge: GEdge, segments: Point[], context: RenderingContext): VNode[] {
@@ -92,6 +93,13 @@ export class DependencyEdgeView extends GEdgeView {
         );
         return additionals;
     }
+}
+
+/** Whether a box in the graph's coordinates meets the part of the graph on screen. */
+function meetsViewport(graph: Readonly<GGraph>, left: number, top: number, right: number, bottom: number): boolean {
+    const width = graph.canvasBounds.width / graph.zoom;
+    const height = graph.canvasBounds.height / graph.zoom;
+    return left <= graph.scroll.x + width && right >= graph.scroll.x && top <= graph.scroll.y + height && bottom >= graph.scroll.y;
 }
 
 /** Where a node inside the graph is, in the graph's coordinates: the sum of its own and its containers' positions. */
@@ -125,18 +133,36 @@ export class LaneView extends ShapeView {
     }
 }
 
-/** The variables panel above the lanes. */
+/**
+ * The variables panel above the lanes. Of its lines only those on screen are drawn: a sequence may
+ * have a thousand variables, and their text was most of what the browser painted after an edit.
+ * (A label has no size here, so sprotty would draw them all; the server gives each line's width.)
+ */
 @injectable()
 export class VariablesView extends ShapeView {
     render(panel: Readonly<GNode>, context: RenderingContext): VNode | undefined {
         if (!this.isVisible(panel, context)) {
             return undefined;
         }
+        const lines = panel.children.filter(line => this.mayBeOnScreen(line, panel, context)).map(line => context.renderElement(line))
+            .filter(line => line !== undefined);
         return (
             <g class-variables={true}>
                 <rect class-variables-panel={true} x={0} y={0} width={Math.max(0, panel.size.width)} height={Math.max(0, panel.size.height)} rx={6} />
-                {context.renderChildren(panel)}
+                {lines}
             </g>
         );
+    }
+
+    /** A line is placed at its baseline; one line's height above it and half of one below covers its text. */
+    protected mayBeOnScreen(line: Readonly<GChildElement>, panel: Readonly<GNode>, context: RenderingContext): boolean {
+        const width = (line as unknown as { args?: Record<string, unknown> }).args?.['width'];
+        const graph = panel.parent;
+        if (context.targetKind === 'hidden' || typeof width !== 'number' || !(graph instanceof GGraph) || !(line instanceof GLabel)) {
+            return true;
+        }
+        const x = panel.position.x + line.position.x;
+        const y = panel.position.y + line.position.y;
+        return meetsViewport(graph, x, y - LINE_HEIGHT, x + width, y + LINE_HEIGHT / 2);
     }
 }

@@ -121,7 +121,7 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 			}
 		}
 
-		/** Points and sizes, which every element has, compared directly; other values as EMF compares them. */
+		/** Points, sizes and map entries, which most elements have, compared directly; other values as EMF compares them. */
 		private boolean sameValue(Object u, Object v) {
 			if (u instanceof GPoint p && v instanceof GPoint q) {
 				return p.getX() == q.getX() && p.getY() == q.getY();
@@ -139,6 +139,10 @@ public record DiagramPatch(List<String> removed, List<GModelElement> changed, Li
 					}
 				}
 				return true;
+			}
+			if (u instanceof Map.Entry<?, ?> p && v instanceof Map.Entry<?, ?> q) {
+				// An argument or a layout option (EMF's map entries, objects of their own).
+				return Objects.equals(p.getKey(), q.getKey()) && sameValue(p.getValue(), q.getValue());
 			}
 			return u instanceof EObject single && v instanceof EObject other ? equality.equals(single, other) : Objects.equals(u, v);
 		}

@@ -126,8 +126,10 @@ public class LanesGModelFactory implements GModelFactory {
 		VariableGrid grid = variableGrid(sequence);
 		for (int i = 0; i < variables.size(); i++) {
 			double[] at = grid.positions().get(i);
+			String line = Labels.variable(variables.get(i));
+			// Its width lets the browser leave out the lines off screen (a label's size would also move it).
 			panel.add(new GLabelBuilder(LanesModelTypes.VARIABLE).id("variable_" + variables.get(i).getName()).position(10 + at[0], 37 + at[1])
-					.text(Labels.variable(variables.get(i))).build());
+					.text(line).addArgument("width", TextMetrics.monospacedWidth(line, 12)).build());
 		}
 		return panel.size(Math.max(grid.width(), titleWidth) + 24, 30 + Math.max(VARIABLES_LINE, grid.height()) + 4).build();
 	}
