@@ -84,11 +84,18 @@ public final class LanesDocument {
 		return version;
 	}
 
-	/**
-	 * The sequence, or null when the text does not even parse into one. After {@link #edited} it is
-	 * the edited model, which says what the text says, before that text is parsed.
-	 */
+	/** The sequence parsed from the current text, or null when the text does not even parse into one. */
 	public Sequence sequence() {
+		ensureParsed();
+		return editedSequence();
+	}
+
+	/**
+	 * The sequence as the last edit left it: after {@link #edited}, the edited model, which says what
+	 * the text says, before that text is parsed (what the diagram of the edit is drawn from). Only
+	 * for reading: its elements may be replaced by the parse.
+	 */
+	public Sequence editedSequence() {
 		List<EObject> contents = current.resource.getContents();
 		return contents.isEmpty() ? null : (Sequence) contents.get(0);
 	}

@@ -53,7 +53,7 @@ public class LanesGModelFactory implements GModelFactory {
 
 	@Override
 	public void createGModel() {
-		Sequence sequence = state.document().sequence();
+		Sequence sequence = state.document().editedSequence();
 		GGraph graph = new GGraphBuilder().id("lanes").build();
 		if (sequence != null) {
 			ConcurrencyReport concurrency = new ConcurrencyAnalysis().analyse(sequence);

@@ -1,6 +1,7 @@
 package org.robolanes.studio.model;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,6 +12,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 
+import org.eclipse.xtext.nodemodel.util.NodeModelUtils;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -263,6 +265,18 @@ class SequenceEditorTest {
 		document.setText(SEQUENCE);
 		assertSame(before, document.sequence());
 		assertEquals(outlineOfWhole(SEQUENCE), outline(document.sequence()));
+	}
+
+	@Test
+	void afterAnEditTheSequenceIsTheOneParsedFromItsText() {
+		document.edited(SequenceEditor.edit(document, deleting("go")));
+		Sequence edited = document.editedSequence();
+		Sequence parsed = document.sequence();
+		assertNotSame(edited, parsed);
+		Action close = action(parsed, "close");
+		assertSame(parsed.getRobotClass(), close.getDefinition().getResource().eContainer());
+		assertEquals(document.text().substring(NodeModelUtils.getNode(close).getOffset(), NodeModelUtils.getNode(close).getEndOffset()),
+				"close: Gripper.Close(force = 2.5) after open");
 	}
 
 	/** The outline of the model a document parsed from {@code text} as a whole has. */
