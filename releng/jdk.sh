@@ -1,6 +1,6 @@
 # Sourced by the RoboLanes scripts: sets JAVA_HOME to a JDK of version 21 or newer (the whole reactor
-# builds on one JDK; current Eclipse bundles need 21). Tries $JAVA_HOME, the JDKs under /usr/lib/jvm
-# (newest first), then the java on PATH.
+# builds on one JDK; current Eclipse bundles need 21) and robolanes_jdk_major to its major version.
+# Tries $JAVA_HOME, the JDKs under /usr/lib/jvm (newest first), then the java on PATH.
 robolanes_jdk_version() {
     "$1/bin/java" -XshowSettings:properties -version 2>&1 | sed -n 's/^ *java.specification.version = //p' | head -1
 }
@@ -28,8 +28,9 @@ if ! JAVA_HOME="$(robolanes_find_jdk)"; then
 fi
 export JAVA_HOME
 export PATH="$JAVA_HOME/bin:$PATH"
+robolanes_jdk_major="$(robolanes_jdk_version "$JAVA_HOME" | cut -d. -f1)"
 # Guice uses sun.misc.Unsafe, which JDK 24+ warns about on every start.
-if [ "$(robolanes_jdk_version "$JAVA_HOME" | cut -d. -f1)" -ge 24 ]; then
+if [ "$robolanes_jdk_major" -ge 24 ]; then
     ROBOLANES_JAVA_OPTS="--sun-misc-unsafe-memory-access=allow ${ROBOLANES_JAVA_OPTS:-}"
 fi
 export ROBOLANES_JAVA_OPTS="${ROBOLANES_JAVA_OPTS:-}"
