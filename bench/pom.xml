@@ -20,6 +20,8 @@
   </dependencies>
 
   <build>
+    <!-- bench/build.sh puts it on the class path after the tool's jar. -->
+    <finalName>robolanes-bench</finalName>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
