@@ -1,19 +1,30 @@
+# shellcheck shell=bash
 # Sourced by the RoboLanes scripts: sets JAVA_HOME to a JDK of version 21 or newer (the whole reactor
 # builds on one JDK; current Eclipse bundles need 21) and robolanes_jdk_major to its major version.
 # Tries $JAVA_HOME, the JDKs under /usr/lib/jvm (newest first), then the java on PATH.
+
+# A JDK's version (e.g. 25.0.3), from its release file when it has one: asking the JVM would start
+# one (about 70 ms) on every command.
 robolanes_jdk_version() {
-    "$1/bin/java" -XshowSettings:properties -version 2>&1 | sed -n 's/^ *java.specification.version = //p' | head -1
+    local version=""
+    [ -f "$1/release" ] && version="$(sed -n 's/^JAVA_VERSION="\([^"]*\)"$/\1/p' "$1/release")"
+    if [ -z "$version" ]; then
+        version="$("$1/bin/java" -XshowSettings:properties -version 2>&1 | sed -n 's/^ *java.specification.version = //p' | head -1)"
+    fi
+    echo "$version"
 }
 
 robolanes_find_jdk() {
     local candidate version
-    for candidate in "${JAVA_HOME:-}" $(ls -d /usr/lib/jvm/*/ 2>/dev/null | sort -rV) \
+    for candidate in "${JAVA_HOME:-}" $(printf '%s\n' /usr/lib/jvm/*/ | sort -rV) \
                      "$(dirname "$(dirname "$(readlink -f "$(command -v javac 2>/dev/null || echo /nonexistent)")")")"; do
         candidate="${candidate%/}"
-        [ -n "$candidate" ] && [ -x "$candidate/bin/java" ] && [ -x "$candidate/bin/javac" ] || continue
+        if [ -z "$candidate" ] || [ ! -x "$candidate/bin/java" ] || [ ! -x "$candidate/bin/javac" ]; then
+            continue
+        fi
         version="$(robolanes_jdk_version "$candidate")"
         case "$version" in ''|1.*) continue ;; esac
-        if [ "${version%%.*}" -ge 21 ]; then
+        if [ "${version%%[!0-9]*}" -ge 21 ]; then
             echo "$candidate"
             return 0
         fi
@@ -28,7 +39,8 @@ if ! JAVA_HOME="$(robolanes_find_jdk)"; then
 fi
 export JAVA_HOME
 export PATH="$JAVA_HOME/bin:$PATH"
-robolanes_jdk_major="$(robolanes_jdk_version "$JAVA_HOME" | cut -d. -f1)"
+robolanes_jdk_major="$(robolanes_jdk_version "$JAVA_HOME")"
+robolanes_jdk_major="${robolanes_jdk_major%%[!0-9]*}"
 # Guice uses sun.misc.Unsafe, which JDK 24+ warns about on every start.
 if [ "$robolanes_jdk_major" -ge 24 ]; then
     ROBOLANES_JAVA_OPTS="--sun-misc-unsafe-memory-access=allow ${ROBOLANES_JAVA_OPTS:-}"
