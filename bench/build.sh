@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034,SC2154 # uses root and sets bench_classpath for the bench script that sources it
 # Sourced by the bench scripts: builds the tool and the benchmark classes if needed and sets
 # bench_classpath (the benchmarks run against the shaded tool, as users do) and robolanes_aot_opts
 # (the launcher's start-up cache, releng/aot.sh). The tool's jar comes first: a JVM uses an AOT
