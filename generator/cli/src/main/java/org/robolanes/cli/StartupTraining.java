@@ -20,13 +20,20 @@ import org.robolanes.generator.Targets;
  * fixed workload from which releng/aot.sh makes the JVM's start-up cache (a JDK 25 AOT cache), once
  * per build. It runs the commands in-process on the shipped examples, so that the classes they load
  * and the profiles of their hot methods end up in the cache: validate every example (text and JSON),
- * list the targets, generate each valid sequence for every built-in target, render and simulate one.
- * Everything is written to a temporary folder and deleted. A step with an unexpected result (an
- * example edited into an error, say) is listed on standard error but does not stop the training:
- * the cache is still worth having. StartupTrainingTest checks that no step fails on the shipped
- * examples.
+ * list the targets, generate each valid sequence for every built-in target (a few times over), render
+ * and simulate one. Everything is written to a temporary folder and deleted. A step with an
+ * unexpected result (an example edited into an error, say) is listed on standard error but does not
+ * stop the training: the cache is still worth having. StartupTrainingTest checks that no step fails
+ * on the shipped examples.
  */
 public final class StartupTraining {
+
+	/**
+	 * How often each generation runs. The cache keeps the profiles of methods that ran often enough:
+	 * after four rounds a 10k-action nxc generation took about 3.1 s instead of 3.4 s with one
+	 * (and 3.8-4.4 s without a cache); the training takes about 1.5 s longer.
+	 */
+	private static final int GENERATION_ROUNDS = 4;
 
 	public static void main(String[] args) throws IOException {
 		if (args.length != 1) {
@@ -58,10 +65,12 @@ public final class StartupTraining {
 			failed.add("no sequences outside broken/ in " + examples);
 			return failed;
 		}
-		for (Path sequence : sequences) {
-			for (Target target : Targets.builtIn()) {
-				Path out = scratch.resolve(sequence.getFileName() + "-" + target.name());
-				expect(Main.OK, failed, "generate", sequence.toString(), "--target", target.name(), "-o", out.toString());
+		for (int round = 1; round <= GENERATION_ROUNDS; round++) {
+			for (Path sequence : sequences) {
+				for (Target target : Targets.builtIn()) {
+					Path out = scratch.resolve(round + "-" + sequence.getFileName() + "-" + target.name());
+					expect(Main.OK, failed, "generate", sequence.toString(), "--target", target.name(), "-o", out.toString());
+				}
 			}
 		}
 		String first = sequences.get(0).toString();
