@@ -11,12 +11,11 @@ robolanes_aot_options() {
     robolanes_aot_opts=""
     [ "${ROBOLANES_AOT:-}" != off ] && [ "${robolanes_jdk_major:-0}" -ge 25 ] || return 0
     # The JVM refuses to start when an AOT cache is combined with these; the user's choice wins.
-    case "$ROBOLANES_JAVA_OPTS" in *-Xshare*|*SharedArchiveFile*|*SharedClassListFile*|*DumpLoadedClassList*|*AOT*) return 0 ;; esac
+    case "$ROBOLANES_JAVA_OPTS" in *-Xshare*|*SharedArchive*|*SharedClassListFile*|*DumpLoadedClassList*|*AOT*) return 0 ;; esac
     [ -f "$jar" ] && [ -w "$(dirname "$jar")" ] && [ -f "$JAVA_HOME/release" ] || return 0
     # One cache per JDK build, next to the jar: a JVM ignores a cache that another build made.
     cache="${jar%.jar}-$(cksum < "$JAVA_HOME/release" | cut -d' ' -f1).aot"
-    robolanes_aot_made_for "$cache" "$jar" || robolanes_aot_made_for "$cache.failed" "$jar" \
-        || robolanes_aot_train "$cache" "$jar" "$examples"
+    robolanes_aot_settled "$cache" "$jar" || robolanes_aot_train "$cache" "$jar" "$examples"
     if robolanes_aot_made_for "$cache" "$jar"; then
         # The JVM checks the cache again (the jar's time and size, class path, JVM build, options)
         # and when it cannot use it, it says so on standard output and runs without it: that must not
@@ -31,6 +30,11 @@ robolanes_aot_made_for() {
     [ -f "$1" ] && ! [ "$1" -nt "$2" ] && ! [ "$2" -nt "$1" ]
 }
 
+# There is a cache for this jar, or a training for it failed: not tried again before the next build.
+robolanes_aot_settled() {
+    robolanes_aot_made_for "$1" "$2" || robolanes_aot_made_for "$1.failed" "$2"
+}
+
 robolanes_aot_train() {
     local cache="$1" jar="$2" examples="$3" partial="$1.$$.partial"
     # One training at a time; a command that finds one running goes on without the cache.
@@ -39,7 +43,7 @@ robolanes_aot_train() {
         flock -n 9 || { exec 9>&-; return 0; }
         rm -f "$cache".*.partial*  # left by an interrupted training
     fi
-    if ! robolanes_aot_made_for "$cache" "$jar"; then
+    if ! robolanes_aot_settled "$cache" "$jar"; then  # another training may just have finished
         echo "robolanes: preparing the start-up cache (once per build)..." >&2
         # The jar's time now, in case it is rebuilt during the training.
         touch -r "$jar" "$partial.time" || { exec 9>&-; return 0; }
