@@ -10,9 +10,10 @@ import { chromium } from 'playwright-core';
 const here = dirname(fileURLToPath(import.meta.url));
 export const repository = resolve(here, '../../..');
 export const jar = process.env.ROBOLANES_JAR ?? join(repository, 'generator/cli/target/robolanes.jar');
-// The JDK the project's scripts choose (21 or newer), as ./robolanes would run the jar.
-const [jdk, options] = spawnSync('bash', ['-c', '. releng/jdk.sh >/dev/null && printf "%s\\n%s" "$JAVA_HOME" "$ROBOLANES_JAVA_OPTS"'],
-    { cwd: repository, encoding: 'utf8' }).stdout.split('\n');
+// The JDK the project's scripts choose (21 or newer) and its options with the start-up cache (made
+// first if needed), as ./robolanes would run the jar.
+const [jdk, options] = spawnSync('bash', ['-c', '. releng/jdk.sh >/dev/null && . releng/aot.sh && robolanes_aot_options "$0" examples >&2;'
+    + ' printf "%s\\n%s" "$JAVA_HOME" "$robolanes_aot_opts $ROBOLANES_JAVA_OPTS"', jar], { cwd: repository, encoding: 'utf8' }).stdout.split('\n');
 export const java = join(jdk || process.env.JAVA_HOME || '/usr', 'bin', 'java');
 const javaOptions = (options ?? '').split(' ').filter(Boolean);
 
