@@ -14,6 +14,7 @@ import org.eclipse.jetty.ee10.websocket.jakarta.server.config.JakartaWebSocketSe
 import org.eclipse.jetty.server.Server;
 import org.eclipse.jetty.server.ServerConnector;
 import org.robolanes.studio.LanesDiagramModule;
+import org.robolanes.studio.model.LanesLanguage;
 
 import com.google.inject.Guice;
 import com.google.inject.Injector;
@@ -44,6 +45,8 @@ public final class StudioServer {
 
 	/** Starts the server; port 0 picks a free one. Returns the URL to open. */
 	public String start(int port) throws Exception {
+		// The language's set-up (half a second in a fresh JVM) is done before the first page asks for a diagram.
+		LanesLanguage.injector();
 		server = new Server();
 		ServerConnector connector = new ServerConnector(server);
 		connector.setHost(HOST);
