@@ -124,7 +124,7 @@ public final class LanesDocument {
 	 * Parses the text of an edit not parsed yet. The edited model is taken back to the text it was
 	 * parsed from and kept as the spare, the model the edit's undo needs.
 	 */
-	void ensureParsed() {
+	private void ensureParsed() {
 		if (unparsed != null) {
 			unparsed.revert();
 			unparsed = null;

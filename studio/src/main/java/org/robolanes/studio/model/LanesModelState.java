@@ -64,11 +64,10 @@ public class LanesModelState extends DefaultGModelState {
 
 	/** The elements of the parsed model (an operation must not act on elements a parse has replaced). */
 	private Elements elements() {
-		document.ensureParsed();
+		Sequence sequence = document.sequence();
 		if (elements == null || elements.version() != document.version()) {
 			Map<String, Action> actions = new HashMap<>();
 			Map<String, Action[]> dependencies = new HashMap<>();
-			Sequence sequence = document.sequence();
 			for (Action action : sequence == null ? List.<Action>of() : sequence.getActions()) {
 				actions.put(LanesModelTypes.actionId(action.getName()), action);
 				for (Action predecessor : action.getAfter()) {

@@ -35,9 +35,8 @@ public final class SequenceEditor {
 		}
 	}
 
-	/** Makes {@code change} to the document's model and says what the text becomes. */
+	/** Makes {@code change} to the document's (parsed) model and says what the text becomes. */
 	public static Edit edit(LanesDocument document, Consumer<Sequence> change) {
-		document.ensureParsed();
 		return ActionLineEditor.edit(document, change).orElseGet(() -> serialized(document, change));
 	}
 

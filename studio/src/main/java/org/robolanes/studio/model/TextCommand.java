@@ -11,12 +11,18 @@ public final class TextCommand extends AbstractCommand {
 
 	private final LanesDocument document;
 	private final String before;
-	private final SequenceEditor.Edit edit;
+	private final String after;
+	/**
+	 * The edit, until executed: its recorded change refers to elements of the model, and kept on the
+	 * command stack it would keep every model a later parse replaces.
+	 */
+	private SequenceEditor.Edit edit;
 
 	public TextCommand(String label, LanesDocument document, String before, SequenceEditor.Edit edit) {
 		super(label);
 		this.document = document;
 		this.before = before;
+		this.after = edit.text();
 		this.edit = edit;
 	}
 
@@ -29,6 +35,7 @@ public final class TextCommand extends AbstractCommand {
 	@Override
 	public void execute() {
 		document.edited(edit);
+		edit = null;
 	}
 
 	@Override
@@ -38,6 +45,6 @@ public final class TextCommand extends AbstractCommand {
 
 	@Override
 	public void redo() {
-		document.setText(edit.text());
+		document.setText(after);
 	}
 }
