@@ -11,7 +11,6 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
 import java.util.stream.Stream;
 
@@ -57,7 +56,7 @@ final class OutputFolder {
 				WritePause.here();
 			}
 		} catch (IOException e) {
-			deleteTree(staging);
+			FileTrees.deleteQuietly(staging);
 			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Nothing was written: staging the output in " + folder + " failed (" + e.getMessage() + ").");
 		}
 		List<String> moved = new ArrayList<>();
@@ -73,7 +72,7 @@ final class OutputFolder {
 			throw new GenerationException(GenerationException.Kind.INPUT_OUTPUT, "Moving the generated files into " + folder + " failed at " + e.getMessage() + " after "
 					+ moved.size() + " of " + writes.size() + " files; each file is either old or new, none is half-written.");
 		} finally {
-			deleteTree(staging);
+			FileTrees.deleteQuietly(staging);
 		}
 	}
 
@@ -110,19 +109,7 @@ final class OutputFolder {
 	private static void removeLeftoverStaging(Path folder) throws IOException {
 		try (Stream<Path> entries = Files.list(folder)) {
 			entries.filter(entry -> entry.getFileName().toString().startsWith(OutputPlan.STAGING_PREFIX))
-					.filter(entry -> Files.isDirectory(entry, LinkOption.NOFOLLOW_LINKS)).forEach(OutputFolder::deleteTree);
-		}
-	}
-
-	private static void deleteTree(Path root) {
-		try (Stream<Path> paths = Files.walk(root)) {
-			for (Path path : paths.sorted(Comparator.reverseOrder()).toList()) {
-				Files.deleteIfExists(path);
-			}
-		} catch (NoSuchFileException gone) {
-			// already removed
-		} catch (IOException e) {
-			// A leftover empty staging folder is harmless; the next run ignores it.
+					.filter(entry -> Files.isDirectory(entry, LinkOption.NOFOLLOW_LINKS)).forEach(FileTrees::deleteQuietly);
 		}
 	}
 }

@@ -106,7 +106,7 @@ public final class Targets {
 	private static Path extractBuiltIns() {
 		try {
 			Path folder = Files.createTempDirectory("robolanes-targets");
-			Runtime.getRuntime().addShutdownHook(new Thread(() -> deleteTree(folder)));
+			Runtime.getRuntime().addShutdownHook(new Thread(() -> FileTrees.deleteQuietly(folder)));
 			for (String file : resourceLines(INDEX)) {
 				Path copy = folder.resolve(file);
 				Files.createDirectories(copy.getParent());
@@ -117,16 +117,6 @@ public final class Targets {
 			return folder;
 		} catch (IOException e) {
 			throw new UncheckedIOException("The built-in targets cannot be unpacked", e);
-		}
-	}
-
-	private static void deleteTree(Path root) {
-		try (Stream<Path> paths = Files.walk(root)) {
-			for (Path path : paths.sorted(java.util.Comparator.reverseOrder()).toList()) {
-				Files.deleteIfExists(path);
-			}
-		} catch (IOException e) {
-			// Only a temporary copy: whatever is left, the system's temporary-file cleanup removes.
 		}
 	}
 

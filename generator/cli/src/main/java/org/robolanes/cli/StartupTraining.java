@@ -13,7 +13,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletionStage;
@@ -23,6 +22,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
+import org.robolanes.generator.FileTrees;
 import org.robolanes.generator.Target;
 import org.robolanes.generator.Targets;
 import org.robolanes.studio.launch.StudioServer;
@@ -34,7 +34,8 @@ import org.robolanes.studio.launch.StudioWorkspace;
  * per build. It runs the commands in-process on the shipped examples, so that the classes they load
  * and the profiles of their hot methods end up in the cache: validate every example (text and JSON),
  * list the targets, generate each valid sequence for every built-in target (a few times over), render
- * and simulate one. Everything is written to a temporary folder and deleted. A step with an
+ * and simulate one, and edit a few in the studio through its websocket as the browser client would
+ * (nothing saved). Everything is written to a temporary folder and deleted. A step with an
  * unexpected result (an example edited into an error, say) is listed on standard error but does not
  * stop the training: the cache is still worth having. StartupTrainingTest checks that no step fails
  * on the shipped examples.
@@ -55,6 +56,9 @@ public final class StartupTraining {
 	 */
 	private static final int GENERATION_ROUNDS = 4;
 
+	/** How many studio sessions run, each on the next sequence. */
+	private static final int STUDIO_SESSIONS = 4;
+
 	public static void main(String[] args) throws IOException {
 		if (args.length != 1) {
 			System.err.println("Usage: StartupTraining EXAMPLES-FOLDER");
@@ -64,7 +68,7 @@ public final class StartupTraining {
 		try {
 			run(Path.of(args[0]), scratch).forEach(step -> System.err.println("training: " + step));
 		} finally {
-			deleteTree(scratch);
+			FileTrees.deleteQuietly(scratch);
 		}
 		// A thread a command left behind must not keep the launcher waiting.
 		System.exit(Main.OK);
@@ -96,8 +100,8 @@ public final class StartupTraining {
 		String first = sequences.get(0).toString();
 		expect(Main.OK, failed, "render", first, "-o", scratch.resolve("lanes.svg").toString());
 		expect(Main.OK, failed, "simulate", first, "--runs", "200", "--gantt", scratch.resolve("gantt.html").toString());
-		for (int round = 0; round < 4; round++) {
-			studioSession(examples, examples.relativize(sequences.get(round % sequences.size())).toString(), failed);
+		for (int session = 0; session < STUDIO_SESSIONS; session++) {
+			studioSession(examples, examples.relativize(sequences.get(session % sequences.size())).toString(), failed);
 		}
 		return failed;
 	}
@@ -201,14 +205,6 @@ public final class StartupTraining {
 		int actual = new Main(InputStream.nullInputStream(), nowhere, nowhere).run(args);
 		if (actual != exitCode) {
 			failed.add("robolanes " + String.join(" ", args) + " exited with " + actual + ", not " + exitCode);
-		}
-	}
-
-	private static void deleteTree(Path folder) throws IOException {
-		try (Stream<Path> files = Files.walk(folder)) {
-			for (Path file : files.sorted(Comparator.reverseOrder()).toList()) {
-				Files.delete(file);
-			}
 		}
 	}
 }
