@@ -1,4 +1,4 @@
-# shellcheck shell=bash
+# shellcheck shell=bash disable=SC2034 # robolanes_command_opts is set for the scripts that source this file
 # Sourced by the RoboLanes scripts: sets JAVA_HOME to a JDK of version 21 or newer (the whole reactor
 # builds on one JDK; current Eclipse bundles need 21) and robolanes_jdk_major to its major version.
 # Tries $JAVA_HOME, the JDKs under /usr/lib/jvm (newest first), then the java on PATH.
@@ -46,3 +46,15 @@ if [ "$robolanes_jdk_major" -ge 24 ]; then
     ROBOLANES_JAVA_OPTS="--sun-misc-unsafe-memory-access=allow ${ROBOLANES_JAVA_OPTS:-}"
 fi
 export ROBOLANES_JAVA_OPTS="${ROBOLANES_JAVA_OPTS:-}"
+
+# robolanes_command_options COMMAND sets robolanes_command_opts, the JVM options of one robolanes
+# command. The studio compiles with C1 only: its work comes in bursts while someone waits for it,
+# and on two cores C2's compilations took the CPU the browser needed for the first diagram (1,000
+# actions: 1.4-1.5 s instead of 1.75-2.05 s to first paint, edits as fast). Batch commands keep C2:
+# without it generating 10k actions takes half as long again. ROBOLANES_JAVA_OPTS comes after these.
+robolanes_command_options() {
+    case "${1:-}" in
+        studio) robolanes_command_opts="-XX:TieredStopAtLevel=1" ;;
+        *) robolanes_command_opts="" ;;
+    esac
+}

@@ -10,12 +10,14 @@ import { chromium } from 'playwright-core';
 const here = dirname(fileURLToPath(import.meta.url));
 export const repository = resolve(here, '../../..');
 export const jar = process.env.ROBOLANES_JAR ?? join(repository, 'generator/cli/target/robolanes.jar');
-// The JDK the project's scripts choose (21 or newer) and its options with the start-up cache (made
-// first if needed), as ./robolanes would run the jar.
-const [jdk, options] = spawnSync('bash', ['-c', '. releng/jdk.sh >/dev/null && . releng/aot.sh && robolanes_aot_options "$0" examples >&2;'
-    + ' printf "%s\\n%s" "$JAVA_HOME" "$robolanes_aot_opts $ROBOLANES_JAVA_OPTS"', jar], { cwd: repository, encoding: 'utf8' }).stdout.split('\n');
+// The JDK the project's scripts choose (21 or newer), its options with the start-up cache (made first
+// if needed) and the studio's own, as ./robolanes would run the jar.
+const [jdk, options, studioOptions] = spawnSync('bash', ['-c', '. releng/jdk.sh >/dev/null && . releng/aot.sh && robolanes_aot_options "$0" examples >&2;'
+    + ' robolanes_command_options studio; printf "%s\\n%s\\n%s" "$JAVA_HOME" "$robolanes_aot_opts $ROBOLANES_JAVA_OPTS" "$robolanes_command_opts"', jar],
+    { cwd: repository, encoding: 'utf8' }).stdout.split('\n');
 export const java = join(jdk || process.env.JAVA_HOME || '/usr', 'bin', 'java');
-const javaOptions = (options ?? '').split(' ').filter(Boolean);
+const words = line => (line ?? '').split(' ').filter(Boolean);
+const javaOptions = words(options);
 
 /** A fresh copy of the shipped examples, so that tests may edit and save them. */
 export function copyOfExamples() {
@@ -26,7 +28,7 @@ export function copyOfExamples() {
 
 /** Starts `robolanes studio --port 0 PATH` and resolves with its URL once it printed it. */
 export function startStudio(path) {
-    const server = spawn(java, [...javaOptions, '-jar', jar, 'studio', '--port', '0', path], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const server = spawn(java, [...words(studioOptions), ...javaOptions, '-jar', jar, 'studio', '--port', '0', path], { stdio: ['ignore', 'pipe', 'pipe'] });
     let printed = '';
     return new Promise((resolveUrl, reject) => {
         const timer = setTimeout(() => reject(new Error(`robolanes studio printed no URL in 60 s:\n${printed}`)), 60000);
