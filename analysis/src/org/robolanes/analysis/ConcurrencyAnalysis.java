@@ -3,6 +3,7 @@ package org.robolanes.analysis;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.BitSet;
 import java.util.Comparator;
 import java.util.HashMap;
 import java.util.IdentityHashMap;
@@ -35,7 +36,8 @@ import org.robolanes.analysis.ConcurrencyReport.UnorderedOnResource;
  * forward sweep over the graph sets, for every component, a 64-bit word saying which of those 64
  * reach it. The sources of the block are also gathered into 64-bit masks per lane, per definition and
  * per variable; every later action then answers each rule with a few mask operations, whatever the
- * number of pairs. Time is O((n + e) n / 64), memory O(n).
+ * number of pairs. Time is O((n + e) n / 64), memory O(n) besides what is found (actions unordered
+ * on a resource take a bit per pair).
  * <p>
  * Actions on a cycle never start, so nothing is said about their order or overlaps: the cycle
  * is reported, and the rest follows once it is broken.
@@ -75,14 +77,21 @@ public class ConcurrencyAnalysis {
 		private final int[] uninitializedReadCount;
 		private final int[] write;
 
-		private final List<ForbiddenOverlap> overlaps = new ArrayList<>();
-		private final List<DataRace> races = new ArrayList<>();
-		private final List<UnorderedOnResource> unordered = new ArrayList<>();
+		/**
+		 * Per action: the actions before it in the file that may overlap it although excluded, and those on
+		 * its lane with no order with it (null if none); per action and variable (see {@link #raceKey}):
+		 * those before it it races with on that variable.
+		 */
+		private final BitSet[] overlapsBefore;
+		private final BitSet[] unorderedBefore;
+		private final Map<Long, BitSet> racesBefore = new HashMap<>();
 		private final List<RedundantDependency> redundant = new ArrayList<>();
 
 		Run(Sequence sequence) {
 			graph = new DependencyGraph(sequence);
 			int n = graph.size();
+			overlapsBefore = new BitSet[n];
+			unorderedBefore = new BitSet[n];
 			component = new int[n];
 			actionOfComponent = new int[graph.componentCount()];
 			Arrays.fill(actionOfComponent, -1);
@@ -166,14 +175,10 @@ public class ConcurrencyAnalysis {
 			sweep();
 			List<UninitializedRead> uninitialized = uninitializedReads();
 			Comparator<Action> byPosition = Comparator.comparingInt(graph::indexOf);
-			overlaps.sort(Comparator.comparing(ForbiddenOverlap::second, byPosition).thenComparing(ForbiddenOverlap::first, byPosition));
-			races.sort(Comparator.comparing(DataRace::second, byPosition).thenComparing(DataRace::first, byPosition)
-					.thenComparingInt(race -> variableIds.get(race.variable())));
-			unordered.sort(Comparator.comparing(UnorderedOnResource::second, byPosition).thenComparing(UnorderedOnResource::first, byPosition));
 			redundant.sort(Comparator.comparing(RedundantDependency::action, byPosition)
 					.thenComparingInt(r -> r.action().getAfter().indexOf(r.predecessor())));
-			return new ConcurrencyReport(cycles, List.copyOf(overlaps), List.copyOf(races), uninitialized,
-					List.copyOf(unordered), List.copyOf(redundant));
+			return new ConcurrencyReport(cycles, forbiddenOverlaps(), dataRaces(), uninitialized, unorderedOnResource(),
+					List.copyOf(redundant));
 		}
 
 		/** One cycle per cyclic component: the shortest way from its first action back to itself. */
@@ -367,45 +372,92 @@ public class ConcurrencyAnalysis {
 		}
 
 		private void addUnordered(int a, int b) {
-			Action[] pair = inFileOrder(a, b);
-			unordered.add(new UnorderedOnResource(graph.action(a).getLane(), pair[0], pair[1]));
+			addEarlier(unorderedBefore, a, b);
 		}
 
 		private void addOverlap(int a, int b) {
-			Action[] pair = inFileOrder(a, b);
-			overlaps.add(new ForbiddenOverlap(pair[0], pair[1], Exclusions.declaration(pair[0].getDefinition(), pair[1].getDefinition())));
+			addEarlier(overlapsBefore, a, b);
 		}
 
 		private void addRace(int v, int a, int b) {
-			int first = Math.min(a, b);
+			racesBefore.computeIfAbsent(raceKey(Math.max(a, b), v), key -> new BitSet()).set(Math.min(a, b));
+		}
+
+		/** Records that the earlier of a and b (in file order) conflicts with the later one. */
+		private static void addEarlier(BitSet[] before, int a, int b) {
 			int second = Math.max(a, b);
-			races.add(new DataRace(variables.get(v), graph.action(first), write[first] == v, graph.action(second), write[second] == v));
+			if (before[second] == null) {
+				before[second] = new BitSet(second);
+			}
+			before[second].set(Math.min(a, b));
+		}
+
+		/** Orders races by their later action, then by variable. */
+		private static long raceKey(int second, int variable) {
+			return (long) second << Integer.SIZE | variable;
+		}
+
+		private List<Action> actions(BitSet indices) {
+			return indices.stream().mapToObj(graph::action).toList();
+		}
+
+		private List<UnorderedOnResource> unorderedOnResource() {
+			List<UnorderedOnResource> result = new ArrayList<>();
+			for (int b = 0; b < unorderedBefore.length; b++) {
+				if (unorderedBefore[b] != null) {
+					result.add(new UnorderedOnResource(graph.action(b).getLane(), actions(unorderedBefore[b]), graph.action(b)));
+				}
+			}
+			return List.copyOf(result);
+		}
+
+		private List<ForbiddenOverlap> forbiddenOverlaps() {
+			List<ForbiddenOverlap> result = new ArrayList<>();
+			for (int b = 0; b < overlapsBefore.length; b++) {
+				if (overlapsBefore[b] != null) {
+					result.add(new ForbiddenOverlap(actions(overlapsBefore[b]), graph.action(b)));
+				}
+			}
+			return List.copyOf(result);
+		}
+
+		private List<DataRace> dataRaces() {
+			return racesBefore.keySet().stream().sorted().map(key -> {
+				int second = (int) (key >>> Integer.SIZE);
+				int v = (int) (key & 0xffffffffL);
+				return new DataRace(variables.get(v), actions(racesBefore.get(key)), graph.action(second), write[second] == v);
+			}).toList();
 		}
 
 		private List<UninitializedRead> uninitializedReads() {
-			Map<Variable, List<DataRace>> racesOn = new IdentityHashMap<>();
-			races.forEach(race -> racesOn.computeIfAbsent(race.variable(), v -> new ArrayList<>()).add(race));
 			List<UninitializedRead> result = new ArrayList<>();
 			for (int r = 0; r < graph.size(); r++) {
 				if (graph.isOnCycle(r)) {
 					continue;
 				}
-				Action reader = graph.action(r);
 				for (int site = 0; site < reads[r].length; site++) {
 					if (!readInitialized[r][site]) {
-						VariableReference at = readSites[r][site];
-						List<Action> unorderedWriters = racesOn.getOrDefault(at.getVariable(), List.of()).stream()
-								.filter(race -> race.first() == reader && race.secondWrites() || race.second() == reader && race.firstWrites())
-								.map(race -> race.first() == reader ? race.second() : race.first()).toList();
-						result.add(new UninitializedRead(reader, at, unorderedWriters));
+						result.add(new UninitializedRead(graph.action(r), readSites[r][site], unorderedWriters(r, reads[r][site])));
 					}
 				}
 			}
 			return List.copyOf(result);
 		}
 
-		private Action[] inFileOrder(int a, int b) {
-			return a < b ? new Action[] { graph.action(a), graph.action(b) } : new Action[] { graph.action(b), graph.action(a) };
+		/** The writers of variable v that have no order with reader r: those before it in the file, then those after. */
+		private List<Action> unorderedWriters(int r, int v) {
+			List<Action> writers = new ArrayList<>();
+			BitSet before = racesBefore.get(raceKey(r, v));
+			if (before != null) {
+				before.stream().filter(a -> write[a] == v).forEach(a -> writers.add(graph.action(a)));
+			}
+			for (int b = r + 1; b < graph.size(); b++) {
+				BitSet racing = write[b] == v ? racesBefore.get(raceKey(b, v)) : null;
+				if (racing != null && racing.get(r)) {
+					writers.add(graph.action(b));
+				}
+			}
+			return writers;
 		}
 	}
 }

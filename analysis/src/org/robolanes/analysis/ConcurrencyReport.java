@@ -10,8 +10,10 @@ import org.robolanes.Variable;
 import org.robolanes.VariableReference;
 
 /**
- * What {@link ConcurrencyAnalysis} found in one sequence. In every pair, {@code first} is the action
- * declared earlier in the file and {@code second} the later one, where a diagnostic is reported.
+ * What {@link ConcurrencyAnalysis} found in one sequence. What concerns pairs of actions comes as one
+ * finding per action ({@code second}, where a diagnostic is reported) with the actions declared before
+ * it that it conflicts with ({@code earlier}, in file order, never empty; {@code first} is the nearest):
+ * n actions in conflict with each other give n - 1 findings, not n(n - 1)/2.
  */
 public record ConcurrencyReport(
 		List<Cycle> cycles,
@@ -28,12 +30,27 @@ public record ConcurrencyReport(
 	public record Cycle(List<Action> actions) {
 	}
 
-	/** Two actions that may run at the same time although their definitions exclude each other. */
-	public record ForbiddenOverlap(Action first, Action second, Exclusions.Declaration declaration) {
+	/** An action and those before it that may run at the same time as it although their definitions exclude each other. */
+	public record ForbiddenOverlap(List<Action> earlier, Action second) {
+		public Action first() {
+			return earlier.get(earlier.size() - 1);
+		}
+
+		/** What excludes {@code first} and {@code second}. */
+		public Exclusions.Declaration declaration() {
+			return Exclusions.declaration(first().getDefinition(), second.getDefinition());
+		}
 	}
 
-	/** A variable used by two unordered actions, at least one of which writes it. */
-	public record DataRace(Variable variable, Action first, boolean firstWrites, Action second, boolean secondWrites) {
+	/** A variable that an action and those before it use with no order between them, one of each pair writing it. */
+	public record DataRace(Variable variable, List<Action> earlier, Action second, boolean secondWrites) {
+		public Action first() {
+			return earlier.get(earlier.size() - 1);
+		}
+
+		public boolean firstWrites() {
+			return VariableAccesses.write(first()) == variable;
+		}
 	}
 
 	/**
@@ -46,8 +63,11 @@ public record ConcurrencyReport(
 		}
 	}
 
-	/** Two actions on one resource with no order between them. */
-	public record UnorderedOnResource(ResourceComponent resource, Action first, Action second) {
+	/** An action and those before it on its resource that have no order with it. */
+	public record UnorderedOnResource(ResourceComponent resource, List<Action> earlier, Action second) {
+		public Action first() {
+			return earlier.get(earlier.size() - 1);
+		}
 	}
 
 	/** {@code action after predecessor}, already implied because {@code predecessor} comes before {@code through}. */
@@ -59,11 +79,11 @@ public record ConcurrencyReport(
 		Set<Action> actions = new LinkedHashSet<>();
 		cycles.forEach(cycle -> actions.addAll(cycle.actions()));
 		forbiddenOverlaps.forEach(overlap -> {
-			actions.add(overlap.first());
+			actions.addAll(overlap.earlier());
 			actions.add(overlap.second());
 		});
 		dataRaces.forEach(race -> {
-			actions.add(race.first());
+			actions.addAll(race.earlier());
 			actions.add(race.second());
 		});
 		return actions;

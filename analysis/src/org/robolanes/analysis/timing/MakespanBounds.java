@@ -2,6 +2,7 @@ package org.robolanes.analysis.timing;
 
 import java.util.List;
 
+import org.robolanes.Action;
 import org.robolanes.analysis.ConcurrencyReport.UnorderedOnResource;
 import org.robolanes.analysis.DependencyGraph;
 
@@ -33,11 +34,13 @@ public record MakespanBounds(double lower, double upper) {
 			work[timeline.laneOf(i)] += ranges[i].minimum();
 		}
 		DependencyGraph graph = timeline.graph();
-		for (UnorderedOnResource pair : unordered) {
-			int a = graph.indexOf(pair.first());
-			int b = graph.indexOf(pair.second());
-			worst[a] += ranges[b].maximum();
-			worst[b] += ranges[a].maximum();
+		for (UnorderedOnResource rivals : unordered) {
+			int b = graph.indexOf(rivals.second());
+			for (Action earlier : rivals.earlier()) {
+				int a = graph.indexOf(earlier);
+				worst[a] += ranges[b].maximum();
+				worst[b] += ranges[a].maximum();
+			}
 		}
 		double busiest = 0;
 		for (double w : work) {

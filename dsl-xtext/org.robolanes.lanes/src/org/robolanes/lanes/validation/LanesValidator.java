@@ -52,6 +52,9 @@ import com.google.inject.Inject;
 @ComposedChecks(validators = DurationValidator.class)
 public class LanesValidator extends AbstractLanesValidator {
 
+	/** How many other actions a diagnostic names before it only counts the rest. */
+	private static final int NAMES_LISTED = 3;
+
 	@Inject
 	private ConcurrencyAnalysis concurrencyAnalysis;
 
@@ -202,15 +205,20 @@ public class LanesValidator extends AbstractLanesValidator {
 		}
 	}
 
+	/**
+	 * Each of these checks that concern pairs of actions reports once per action, at the later of each
+	 * pair, naming the nearest action before it and how many more there are (see {@link ConcurrencyReport}).
+	 */
 	@Check
 	public void checkNoForbiddenOverlap(Sequence sequence) {
 		for (ForbiddenOverlap overlap : report(sequence).forbiddenOverlaps()) {
 			Exclusions.Declaration declaration = overlap.declaration();
-			error("'" + overlap.second().getName() + "' (" + callOf(overlap.second()) + ") and '" + overlap.first().getName() + "' ("
-					+ callOf(overlap.first()) + ") may run at the same time, but " + declaration.declaring().getName()
-					+ " is declared not simultaneous with " + Exclusions.nameOf(declaration.target()) + ". "
-					+ fix(overlap.second(), overlap.first()), overlap.second(), Literals.NAMED_ELEMENT__NAME,
-					IssueCodes.FORBIDDEN_OVERLAP, overlap.second().getName(), overlap.first().getName());
+			Action action = overlap.second();
+			error("'" + action.getName() + "' (" + callOf(action) + ") and '" + overlap.first().getName() + "' (" + callOf(overlap.first())
+					+ ") may run at the same time, but " + declaration.declaring().getName() + " is declared not simultaneous with "
+					+ Exclusions.nameOf(declaration.target()) + ". " + fix(action, overlap.first())
+					+ more(overlap.earlier(), " '" + action.getName() + "' may run at the same time as ", ", which is forbidden too."),
+					action, Literals.NAMED_ELEMENT__NAME, IssueCodes.FORBIDDEN_OVERLAP, action.getName(), overlap.first().getName());
 		}
 	}
 
@@ -244,7 +252,8 @@ public class LanesValidator extends AbstractLanesValidator {
 					: "'" + (race.firstWrites() ? race.first() : race.second()).getName() + "' writes it while '"
 							+ (race.firstWrites() ? race.second() : race.first()).getName() + "' reads it";
 			String message = "Data race on '" + race.variable().getName() + "': " + what
-					+ ", and neither comes after the other, so the value used is undetermined. " + fix(race.second(), race.first());
+					+ ", and neither comes after the other, so the value used is undetermined. " + fix(race.second(), race.first())
+					+ more(race.earlier(), " '" + race.second().getName() + "' races on '" + race.variable().getName() + "' with ", " too.");
 			String[] data = { race.second().getName(), race.first().getName() };
 			if (race.secondWrites()) {
 				error(message, race.second(), Literals.ACTION__RESULT, IssueCodes.DATA_RACE, data);
@@ -255,13 +264,16 @@ public class LanesValidator extends AbstractLanesValidator {
 		}
 	}
 
+	/** The nearest one's fix, applied at every warning, chains the resource's actions in file order. */
 	@Check
 	public void checkActionsOnOneResourceAreOrdered(Sequence sequence) {
-		for (UnorderedOnResource pair : report(sequence).unorderedOnResource()) {
-			warning("'" + pair.first().getName() + "' and '" + pair.second().getName() + "' both run on " + pair.resource().getName()
-					+ " and neither comes after the other, so their order is undetermined. " + fix(pair.second(), pair.first()),
-					pair.second(), Literals.NAMED_ELEMENT__NAME, IssueCodes.UNORDERED_ON_RESOURCE, pair.second().getName(),
-					pair.first().getName());
+		for (UnorderedOnResource rivals : report(sequence).unorderedOnResource()) {
+			Action action = rivals.second();
+			String resource = rivals.resource().getName();
+			warning("'" + rivals.first().getName() + "' and '" + action.getName() + "' both run on " + resource
+					+ " and neither comes after the other, so their order is undetermined. " + fix(action, rivals.first())
+					+ more(rivals.earlier(), " '" + action.getName() + "' has no order with ", " on " + resource + " either."),
+					action, Literals.NAMED_ELEMENT__NAME, IssueCodes.UNORDERED_ON_RESOURCE, action.getName(), rivals.first().getName());
 		}
 	}
 
@@ -296,6 +308,21 @@ public class LanesValidator extends AbstractLanesValidator {
 		}
 		return (ConcurrencyReport) context.computeIfAbsent(List.of(ConcurrencyReport.class, sequence),
 				key -> concurrencyAnalysis.analyse(sequence));
+	}
+
+	/** The sentence about the earlier actions but the nearest (the last), or nothing if there are none. */
+	private static String more(List<Action> earlier, String before, String after) {
+		return earlier.size() < 2 ? "" : before + names(earlier.subList(0, earlier.size() - 1)) + after;
+	}
+
+	/** 'a', 'b' and 'c'; beyond three names, 'a', 'b', 'c' and N more. */
+	private static String names(List<Action> actions) {
+		List<String> quoted = actions.stream().limit(NAMES_LISTED).map(a -> "'" + a.getName() + "'").toList();
+		if (actions.size() > NAMES_LISTED) {
+			return String.join(", ", quoted) + " and " + (actions.size() - NAMES_LISTED) + " more";
+		}
+		return quoted.size() == 1 ? quoted.get(0)
+				: String.join(", ", quoted.subList(0, quoted.size() - 1)) + " and " + quoted.get(quoted.size() - 1);
 	}
 
 	private static String fix(Action action, Action predecessor) {

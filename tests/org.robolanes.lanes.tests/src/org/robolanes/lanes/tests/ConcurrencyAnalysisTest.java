@@ -110,10 +110,17 @@ class ConcurrencyAnalysisTest {
 		}
 		ConcurrencyReport report = analysis.analyse(sequence);
 		Oracle oracle = new Oracle(sequence);
-		assertEquals(oracle.unorderedOnResource(), keys(report.unorderedOnResource(), p -> p.first().getName() + "|" + p.second().getName()));
-		assertEquals(oracle.forbiddenOverlaps(), keys(report.forbiddenOverlaps(), p -> p.first().getName() + "|" + p.second().getName()));
+		assertEquals(oracle.unorderedOnResource(), pairs(report.unorderedOnResource(), ConcurrencyReport.UnorderedOnResource::earlier,
+				ConcurrencyReport.UnorderedOnResource::second, r -> ""));
+		List<Integer> entries = report.unorderedOnResource().stream().map(r -> sequence.getActions().indexOf(r.second())).toList();
+		assertEquals(entries.stream().distinct().sorted().toList(), entries, "one entry per action, in file order");
+		assertEquals(oracle.forbiddenOverlaps(), pairs(report.forbiddenOverlaps(), ConcurrencyReport.ForbiddenOverlap::earlier,
+				ConcurrencyReport.ForbiddenOverlap::second, overlap -> ""));
 		assertEquals(oracle.dataRaces(),
-				keys(report.dataRaces(), r -> r.variable().getName() + ":" + r.first().getName() + "|" + r.second().getName()));
+				pairs(report.dataRaces(), ConcurrencyReport.DataRace::earlier, ConcurrencyReport.DataRace::second, r -> r.variable().getName() + ":"));
+		for (ConcurrencyReport.DataRace race : report.dataRaces()) {
+			assertEquals(VariableAccesses.write(race.second()) == race.variable(), race.secondWrites());
+		}
 		assertEquals(oracle.redundant(), keys(report.redundantDependencies(), r -> r.action().getName() + "<" + r.predecessor().getName()));
 		assertEquals(oracle.uninitialized(), keys(report.uninitializedReads(), r -> r.reader().getName() + ":" + r.variable().getName()));
 		assertEquals(oracle.cyclicComponents(), report.cycles().size());
@@ -263,6 +270,20 @@ class ConcurrencyAnalysisTest {
 		private boolean writes(int a, Variable v) {
 			return actions.get(a).getResult() == v;
 		}
+	}
+
+	/** The pairs of findings given per later action: "prefix" + "earlier|later" for each action before it. */
+	private static <T> Set<String> pairs(List<T> findings, java.util.function.Function<T, List<Action>> earlier,
+			java.util.function.Function<T, Action> later, java.util.function.Function<T, String> prefix) {
+		Set<String> result = new TreeSet<>();
+		for (T finding : findings) {
+			List<Action> before = earlier.apply(finding);
+			Action action = later.apply(finding);
+			List<Action> inFile = ((Sequence) action.eContainer()).getActions();
+			assertTrue(!before.isEmpty() && before.stream().allMatch(a -> inFile.indexOf(a) < inFile.indexOf(action)), "earlier actions only");
+			before.forEach(a -> result.add(prefix.apply(finding) + a.getName() + "|" + action.getName()));
+		}
+		return result;
 	}
 
 	private static <T> Set<String> keys(List<T> findings, java.util.function.Function<T, String> key) {

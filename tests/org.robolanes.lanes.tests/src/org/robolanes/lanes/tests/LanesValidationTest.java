@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.robolanes.lanes.tests.Diagnostics.assertClean;
 import static org.robolanes.lanes.tests.Diagnostics.assertDiagnostic;
 import static org.robolanes.lanes.tests.Diagnostics.assertNoDiagnostic;
+import static org.robolanes.lanes.tests.Diagnostics.count;
+import static org.robolanes.lanes.tests.Diagnostics.describe;
 
 import java.nio.file.Path;
 import java.util.List;
@@ -280,6 +282,21 @@ class LanesValidationTest {
 	}
 
 	@Test
+	void anActionOverlappingSeveralExcludedOnesIsOneErrorNamingThemAll() {
+		List<Issue> issues = validate("""
+				sequence S for Bot {
+				    first: Arm.Open()
+				    second: Arm.Open() after first
+				    snap: Camera.Snap()
+				}
+				""");
+		assertEquals(1, count(issues, IssueCodes.FORBIDDEN_OVERLAP), () -> describe(issues));
+		Issue overlap = assertDiagnostic(issues, IssueCodes.FORBIDDEN_OVERLAP, Severity.ERROR, 4, "'snap' (Camera.Snap) and 'second' (Arm.Open)",
+				"Add 'after second' to 'snap'. 'snap' may run at the same time as 'first', which is forbidden too.");
+		assertArrayEquals(new String[] { "snap", "second" }, overlap.getData());
+	}
+
+	@Test
 	void orderedExcludedActionsDoNotOverlap() {
 		assertNoDiagnostic(validate("""
 				sequence S for Bot {
@@ -351,15 +368,18 @@ class LanesValidationTest {
 	}
 
 	@Test
-	void twoUnorderedWritersRaceEvenOnOneResource() {
+	void unorderedWritersRaceEvenOnOneResourceOnceEachNamingTheNearest() {
 		List<Issue> issues = validate("""
 				sequence S for Bot {
 				    var s: string
 				    a: Camera.Snap() -> s
 				    b: Camera.Snap() -> s
+				    c: Camera.Snap() -> s
 				}
 				""");
-		assertDiagnostic(issues, IssueCodes.DATA_RACE, Severity.ERROR, 4, "'a' and 'b' both write it");
+		assertEquals(2, count(issues, IssueCodes.DATA_RACE), () -> describe(issues));
+		assertDiagnostic(issues, IssueCodes.DATA_RACE, Severity.ERROR, 4, "'a' and 'b' both write it", "Add 'after a' to 'b'.");
+		assertDiagnostic(issues, IssueCodes.DATA_RACE, Severity.ERROR, 5, "'b' and 'c' both write it", "Add 'after b' to 'c'. 'c' races on 's' with 'a' too.");
 	}
 
 	@Test
@@ -381,6 +401,20 @@ class LanesValidationTest {
 		List<Issue> issues = validate("sequence S for Bot {\n    a: Arm.Open()\n    b: Arm.Open()\n}\n");
 		assertDiagnostic(issues, IssueCodes.UNORDERED_ON_RESOURCE, Severity.WARNING, 3, "'a' and 'b' both run on Arm",
 				"Add 'after a' to 'b'.");
+	}
+
+	@Test
+	void manyUnorderedActionsOnOneResourceGiveOneWarningEachNamingTheNearest() {
+		List<Issue> issues = validate("sequence S for Bot {\n    a: Arm.Open()\n    b: Arm.Open()\n    c: Arm.Open()\n    s: Base.Stop()\n"
+				+ "    d: Arm.Open() after c\n    e: Arm.Open()\n    f: Arm.Open()\n}\n");
+		assertEquals(5, count(issues, IssueCodes.UNORDERED_ON_RESOURCE), () -> describe(issues));
+		assertDiagnostic(issues, IssueCodes.UNORDERED_ON_RESOURCE, Severity.WARNING, 4, "'b' and 'c' both run on Arm",
+				"Add 'after b' to 'c'. 'c' has no order with 'a' on Arm either.");
+		assertDiagnostic(issues, IssueCodes.UNORDERED_ON_RESOURCE, Severity.WARNING, 6, "'b' and 'd' both run on Arm",
+				"Add 'after b' to 'd'. 'd' has no order with 'a' on Arm either.");
+		assertDiagnostic(issues, IssueCodes.UNORDERED_ON_RESOURCE, Severity.WARNING, 8, "'e' and 'f' both run on Arm",
+				"Add 'after e' to 'f'. 'f' has no order with 'a', 'b', 'c' and 1 more on Arm either.");
+		assertNoDiagnostic(issues.stream().filter(i -> i.getLineNumber() == 2).toList(), IssueCodes.UNORDERED_ON_RESOURCE);
 	}
 
 	@Test
