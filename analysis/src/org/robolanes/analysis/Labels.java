@@ -77,6 +77,15 @@ public final class Labels {
 		return BigDecimal.valueOf(value).stripTrailingZeros().toPlainString();
 	}
 
+	/**
+	 * {@code 0.5}, {@code 0.00001}, {@code 10000000000.0}: a float as the sequence language writes it,
+	 * which has no exponent form and always a decimal point.
+	 */
+	public static String floatLiteral(double value) {
+		String plain = decimal(value);
+		return plain.contains(".") ? plain : plain + ".0";
+	}
+
 	/** {@code cup: Vector3 = {x: 1.2, y: 0.4, z: 0.8}} */
 	public static String variable(Variable variable) {
 		return variable.getName() + ": " + Types.nameOf(variable.getType())
@@ -100,7 +109,7 @@ public final class Labels {
 			return Integer.toString(literal.getValue());
 		}
 		if (expression instanceof FloatLiteral literal) {
-			return Double.toString(literal.getValue());
+			return floatLiteral(literal.getValue());
 		}
 		if (expression instanceof BoolLiteral literal) {
 			return Boolean.toString(literal.isValue());

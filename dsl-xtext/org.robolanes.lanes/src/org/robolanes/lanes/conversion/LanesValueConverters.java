@@ -1,11 +1,10 @@
 package org.robolanes.lanes.conversion;
 
-import java.math.BigDecimal;
-
 import org.eclipse.xtext.conversion.IValueConverter;
 import org.eclipse.xtext.conversion.ValueConverter;
 import org.eclipse.xtext.conversion.ValueConverterException;
 import org.eclipse.xtext.nodemodel.INode;
+import org.robolanes.analysis.Labels;
 import org.robolanes.robotclass.conversion.DurationValueConverters;
 
 /** Number literals: range-checked ints, and floats always written with a decimal point; durations as in robot classes. */
@@ -56,9 +55,7 @@ public class LanesValueConverters extends DurationValueConverters {
 
 			@Override
 			public String toString(Double value) {
-				// The grammar has no exponent form: 1.0E10 must be written 10000000000.0.
-				String plain = BigDecimal.valueOf(value).toPlainString();
-				return plain.contains(".") ? plain : plain + ".0";
+				return Labels.floatLiteral(value);
 			}
 		};
 	}
