@@ -9,11 +9,13 @@ import org.robolanes.analysis.IssueCodes;
 
 /**
  * Syntax errors of both RoboLanes languages, with the stable code {@code syntax-error} and in words
- * rather than ANTLR token names ({@code expecting RULE_ID} becomes {@code expecting a name}).
+ * rather than ANTLR token names ({@code expecting RULE_ID} becomes {@code expecting a name}; a file
+ * that stops in the middle of something, most often a missing '}', says that it ends too early).
  */
 public class RoboLanesSyntaxErrorMessageProvider extends SyntaxErrorMessageProvider {
 
 	private static final Pattern TOKEN_NAME = Pattern.compile("RULE_(ID|INT|STRING)|<EOF>|EOF");
+	private static final Pattern AT_END = Pattern.compile("(?:mismatched|no viable alternative at) input '<EOF>'( expecting .*)?");
 
 	@Override
 	public SyntaxErrorMessage getSyntaxErrorMessage(IParserErrorContext context) {
@@ -27,6 +29,14 @@ public class RoboLanesSyntaxErrorMessageProvider extends SyntaxErrorMessageProvi
 	}
 
 	static String inWords(String antlrMessage) {
+		Matcher atEnd = AT_END.matcher(antlrMessage);
+		if (atEnd.matches()) {
+			return "the file ends too early" + (atEnd.group(1) == null ? "" : ":" + tokensInWords(atEnd.group(1)));
+		}
+		return tokensInWords(antlrMessage);
+	}
+
+	private static String tokensInWords(String antlrMessage) {
 		Matcher matcher = TOKEN_NAME.matcher(antlrMessage);
 		StringBuilder words = new StringBuilder();
 		while (matcher.find()) {

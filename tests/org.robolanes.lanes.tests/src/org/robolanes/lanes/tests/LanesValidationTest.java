@@ -454,6 +454,14 @@ class LanesValidationTest {
 	}
 
 	@Test
+	void aFileThatStopsBeforeItsClosingBraceSaysItEndsTooEarly() {
+		assertDiagnostic(validate("sequence S for Bot {\n    a: Arm.Open()\n"), IssueCodes.SYNTAX_ERROR, Severity.ERROR, 2,
+				"the file ends too early: expecting '}'");
+		assertDiagnostic(validate("sequence S for Bot {\n    a: Arm.Open() after"), IssueCodes.SYNTAX_ERROR, Severity.ERROR, 2,
+				"the file ends too early");
+	}
+
+	@Test
 	void anIntLiteralTooLargeForIntIsReported() {
 		assertDiagnostic(validate("sequence S for Bot {\n    var n: int = 99999999999\n}\n"), IssueCodes.SYNTAX_ERROR, Severity.ERROR, 2,
 				"does not fit in an int");

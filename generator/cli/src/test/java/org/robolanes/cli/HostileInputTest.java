@@ -96,7 +96,7 @@ class HostileInputTest {
 	@Test
 	void aSyntaxErrorAtTheEndOfAFileEndingInACarriageReturnIsReported() throws IOException {
 		Path sequence = write("cr.lanes", "sequence S for ServiceRobot {\r");
-		assertRefusedEverywhere(sequence, sequence + ":1:30: error: mismatched input 'the end of the file' expecting '}' [syntax-error]");
+		assertRefusedEverywhere(sequence, sequence + ":1:30: error: the file ends too early: expecting '}' [syntax-error]");
 		Path robotClass = write("cr.robotclass", "robot class R\rresource A {\r");
 		CommandLine validate = CommandLine.run("validate", robotClass.toString());
 		assertEquals(Main.MODEL_ERRORS, validate.exitCode(), validate.err());
