@@ -24,12 +24,14 @@ class LanesFormattingTest {
 					sequence Shift for Press {
 					    stamp: Ram.Stamp()   duration   0.5..3   s
 					    lift:  Ram.Lift() -> lifted duration 250 ms   after   stamp
+					    drop:  Ram.Drop() after   lift   duration 2  s
 					}
 					""");
 			request.setExpectation("""
 					sequence Shift for Press {
 					    stamp: Ram.Stamp() duration 0.5 .. 3 s
 					    lift:  Ram.Lift() -> lifted duration 250 ms after stamp
+					    drop:  Ram.Drop() after lift duration 2 s
 					}
 					""");
 		});

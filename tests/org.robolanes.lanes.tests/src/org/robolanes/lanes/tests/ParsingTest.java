@@ -7,10 +7,12 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.robolanes.lanes.tests.Diagnostics.assertClean;
+import static org.robolanes.lanes.tests.Diagnostics.assertDiagnostic;
 
 import java.nio.file.Path;
 import java.util.List;
 
+import org.eclipse.xtext.diagnostics.Severity;
 import org.eclipse.xtext.testing.InjectWith;
 import org.eclipse.xtext.testing.extensions.InjectionExtension;
 import org.junit.jupiter.api.BeforeEach;
@@ -30,6 +32,7 @@ import org.robolanes.Sequence;
 import org.robolanes.StructLiteral;
 import org.robolanes.StructType;
 import org.robolanes.VariableReference;
+import org.robolanes.analysis.IssueCodes;
 
 import com.google.inject.Inject;
 import com.google.inject.Injector;
@@ -131,6 +134,26 @@ class ParsingTest {
 		assertSame(vacuum.getResources().get(0), moveFwd.getResource());
 		assertEquals(PrimitiveKind.FLOAT, ((PrimitiveType) moveFwd.getParameters().get(0).getType()).getKind());
 		assertNull(moveFwd.getReturnType());
+	}
+
+	@Test
+	void durationAndAfterMayComeInEitherOrderButEachOnlyOnce() {
+		workspace.file("vacuum.robotclass", VACUUM).file("either.lanes", """
+				sequence Either for VacuumCleaner {
+				    go: DriveBase.MoveFwd(speed = 0.5) duration 2 s
+				    stop: DriveBase.Stop() after go duration 300 ms
+				}
+				""").file("twice.lanes", """
+				sequence Twice for VacuumCleaner {
+				    go: DriveBase.MoveFwd(speed = 0.5)
+				    stop: DriveBase.Stop() after go duration 300 ms after go
+				}
+				""");
+		assertClean(workspace.validate("either.lanes"));
+		Action stop = ((Sequence) workspace.model("either.lanes")).getActions().get(1);
+		assertEquals("go", stop.getAfter().get(0).getName());
+		assertEquals(300, stop.getDuration().getMinimum());
+		assertDiagnostic(workspace.validate("twice.lanes"), IssueCodes.SYNTAX_ERROR, Severity.ERROR, 3, "'after'");
 	}
 
 	@Test
