@@ -125,6 +125,18 @@ class LspFeaturesTest {
 		assertFixed("broken/redundant-dependency.lanes", "Remove 'after stop' from 'drop'", "Arm.Drop() after stop, look", "Arm.Drop() after look");
 	}
 
+	@Test
+	void aFixExtendsTheAfterListWhereverTheDurationIsWritten() throws Exception {
+		Files.writeString(workspace.resolve("broken/timed.lanes"), """
+				sequence Timed for Workshop {
+				    stop:   Base.Stop()
+				    first:  Arm.Drop()
+				    second: Arm.Drop() after stop duration 2 s
+				}
+				""");
+		assertFixed("broken/timed.lanes", "Add 'after first' to 'second'", "after stop duration 2 s", "after stop, first duration 2 s");
+	}
+
 	/** Asks for the fixes of the file's first diagnostic, applies the one titled so, and compares with the text expected. */
 	private static void assertFixed(String example, String title, String before, String after) throws Exception {
 		Path file = workspace.resolve(example);
