@@ -448,6 +448,29 @@ describe('robolanes studio', () => {
         await page.locator('#messages .message', { hasText: `that version is kept as ${kept[0]}` }).waitFor();
     });
 
+    test('a robot class that changes on disk is loaded again: lanes and markers follow it', async () => {
+        const file = 'service-robot/service-robot.robotclass';
+        const original = text(file);
+        await freshPage();
+        await openDiagram(page, studio.url, 'service-robot/grasp.lanes');
+        const headLane = page.locator(`${byId('lane_Head')} .sprotty-label`);
+        const graspMarkers = page.locator(`${byId('action_grasp')} .sprotty-issue`);
+        assert.equal(await graspMarkers.count(), 0);
+        try {
+            // The domain expert renames two actions: grasp now calls one that is gone, Head offers another.
+            writeFileSync(join(workspace, file), original.replace('action Capture()', 'action Snap()').replace('CloseGripper()', 'Clench()'));
+            await page.locator('#messages .message', { hasText: 'service-robot.robotclass changed on disk' }).waitFor({ timeout: 10000 });
+            await graspMarkers.first().waitFor();
+            assert.match(await headLane.textContent(), /offers Snap\(\): string/);
+            assert.equal(text('service-robot/grasp.lanes').includes('CloseGripper()'), true, 'the sequence is not changed');
+        } finally {
+            writeFileSync(join(workspace, file), original);
+        }
+        await page.waitForFunction(selector => document.querySelectorAll(selector).length === 0, `${byId('action_grasp')} .sprotty-issue`,
+            { timeout: 10000 });
+        assert.match(await headLane.textContent(), /offers Capture\(\): string/);
+    });
+
     test('the server opens nothing outside its folder and talks only to its own page with its token', async () => {
         await freshPage();
         await page.goto(`${studio.url}&file=${encodeURIComponent('../outside.lanes')}`);

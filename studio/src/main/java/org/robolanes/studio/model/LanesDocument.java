@@ -7,10 +7,15 @@ import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.stream.Stream;
 
 import org.eclipse.emf.common.util.URI;
 import org.eclipse.emf.ecore.EObject;
+import org.eclipse.emf.ecore.resource.Resource;
 import org.eclipse.emf.ecore.util.EcoreUtil;
 import org.eclipse.xtext.resource.XtextResource;
 import org.eclipse.xtext.resource.XtextResourceSet;
@@ -32,6 +37,9 @@ import org.robolanes.studio.files.AtomicFile;
  * holds the model of the text before. A new text is parsed into the spare, which then becomes current;
  * so undo, and redo after it, find their text parsed already, where a parse (with the linking and
  * resolving of every reference after it) was most of their time in a long sequence.
+ * <p>
+ * The robot classes the model was linked against (those in the file's folder, which a sequence
+ * sees, and those it imports) are remembered with their time stamps, to notice when one changes.
  */
 public final class LanesDocument {
 
@@ -48,6 +56,8 @@ public final class LanesDocument {
 	private int version;
 	private String savedText;
 	private FileTime savedStamp;
+	/** The robot-class files the models were linked against, and their time stamps then (read by the file watcher's thread). */
+	private volatile Map<Path, FileTime> robotClasses = Map.of();
 
 	private LanesDocument(Path file, ParsedText current, FileTime stamp) {
 		this.file = file;
@@ -55,6 +65,7 @@ public final class LanesDocument {
 		this.text = current.text;
 		this.savedText = text;
 		this.savedStamp = stamp;
+		rememberRobotClasses(false);
 	}
 
 	/** Reads the file into a new resource set (which sees the robot classes beside it). */
@@ -138,6 +149,63 @@ public final class LanesDocument {
 		spare = current;
 		current = next;
 		version++;
+		rememberRobotClasses(true);
+	}
+
+	/**
+	 * The robot classes the model was linked against that changed on disk or were deleted, and new ones
+	 * in the file's folder (the sequence sees those too), sorted; empty when none did.
+	 */
+	public List<Path> robotClassesChangedOnDisk() {
+		Map<Path, FileTime> seen = robotClasses;
+		Map<Path, FileTime> now = stamps(Stream.concat(seen.keySet().stream(), robotClassesBeside()).distinct().toList());
+		return Stream.concat(seen.keySet().stream(), now.keySet().stream()).distinct()
+				.filter(path -> !Objects.equals(seen.get(path), now.get(path))).sorted().toList();
+	}
+
+	/** Links the text anew against the robot classes as they are on disk now (the spare is dropped: it holds the old ones). */
+	public void reloadRobotClasses() {
+		ensureParsed();
+		ParsedText fresh = new ParsedText(file);
+		fresh.parse(text);
+		current = fresh;
+		spare = null;
+		version++;
+		rememberRobotClasses(false);
+	}
+
+	/**
+	 * Remembers the robot classes of the current model. After an edit, only those it loaded anew are
+	 * added: the others keep the stamps of the versions loaded, so that a change is not taken for seen.
+	 */
+	private void rememberRobotClasses(boolean adding) {
+		List<Path> loaded = Stream.concat(current.resource.getResourceSet().getResources().stream().map(Resource::getURI)
+				.filter(uri -> uri.isFile() && "robotclass".equals(uri.fileExtension())).map(uri -> Path.of(uri.toFileString())),
+				robotClassesBeside()).map(path -> path.toAbsolutePath().normalize()).distinct().toList();
+		Map<Path, FileTime> remembered = adding ? new HashMap<>(robotClasses) : new HashMap<>();
+		stamps(loaded).forEach(remembered::putIfAbsent);
+		robotClasses = Map.copyOf(remembered);
+	}
+
+	private Stream<Path> robotClassesBeside() {
+		try (Stream<Path> files = Files.list(file.toAbsolutePath().getParent())) {
+			return files.filter(f -> f.getFileName().toString().endsWith(".robotclass")).map(f -> f.toAbsolutePath().normalize()).toList().stream();
+		} catch (IOException unreadable) {
+			return Stream.empty();
+		}
+	}
+
+	/** The files that exist, with their time stamps. */
+	private static Map<Path, FileTime> stamps(List<Path> files) {
+		Map<Path, FileTime> stamps = new HashMap<>();
+		for (Path file : files) {
+			try {
+				stamps.put(file, Files.getLastModifiedTime(file));
+			} catch (IOException gone) {
+				// Deleted: missing from the stamps, which differ from those remembered.
+			}
+		}
+		return stamps;
 	}
 
 	/** A resource and the text its model was parsed from. */

@@ -1,10 +1,13 @@
 package org.robolanes.studio.model;
 
 import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
+import java.util.stream.Collectors;
 
 import org.eclipse.glsp.server.actions.AbstractActionHandler;
 import org.eclipse.glsp.server.actions.Action;
@@ -20,6 +23,8 @@ import com.google.inject.Inject;
  * Notices when the open file changes on disk (another editor, a version-control checkout) by looking
  * twice a second, and hands that to the dispatcher thread: a diagram without unsaved edits reloads;
  * one with unsaved edits says so and keeps them (saving then keeps the disk version beside the file).
+ * A robot class the sequence uses that changes (a domain expert's edit) is loaded again, whatever the
+ * edits: the text stays as it is, and the diagram, palette and markers follow the new robot class.
  */
 public class LanesFileWatcher implements SourceModelWatcher {
 
@@ -57,12 +62,17 @@ public class LanesFileWatcher implements SourceModelWatcher {
 	private void poll() {
 		try {
 			LanesDocument document = state.document();
-			if (!paused && document != null && document.changedOnDisk()) {
+			if (paused || document == null) {
+				return;
+			}
+			boolean textChanged = false;
+			if (document.changedOnDisk()) {
 				String disk = document.diskText();
-				if (!disk.equals(reported)) {
-					reported = disk;
-					dispatcher.dispatch(new DiskChangedAction());
-				}
+				textChanged = !disk.equals(reported);
+				reported = disk;
+			}
+			if (textChanged || !document.robotClassesChangedOnDisk().isEmpty()) {
+				dispatcher.dispatch(new DiskChangedAction());
 			}
 		} catch (IOException unreadable) {
 			// The file is being replaced (or was deleted); look again next time.
@@ -101,7 +111,7 @@ public class LanesFileWatcher implements SourceModelWatcher {
 			LanesDocument document = state.document();
 			try {
 				if (!document.changedOnDisk()) {
-					return List.of();
+					return reloadRobotClasses(document);
 				}
 				String name = document.file().getFileName().toString();
 				if (document.isDirty()) {
@@ -112,12 +122,24 @@ public class LanesFileWatcher implements SourceModelWatcher {
 				document.setText(disk);
 				document.markSaved(disk);
 				state.forgetHistory();
-				List<Action> actions = new java.util.ArrayList<>(submission.submitModel());
+				List<Action> actions = new ArrayList<>(submission.submitModel());
 				actions.add(new MessageAction(Severity.INFO, name + " changed on disk and was reloaded."));
 				return actions;
 			} catch (IOException unreadable) {
 				return List.of(new MessageAction(Severity.WARNING, "Cannot read " + document.file() + " again: " + unreadable.getMessage()));
 			}
+		}
+
+		private List<Action> reloadRobotClasses(LanesDocument document) {
+			List<Path> changed = document.robotClassesChangedOnDisk();
+			if (changed.isEmpty()) {
+				return List.of();
+			}
+			document.reloadRobotClasses();
+			List<Action> actions = new ArrayList<>(submission.submitModel());
+			String names = changed.stream().map(path -> path.getFileName().toString()).collect(Collectors.joining(", "));
+			actions.add(new MessageAction(Severity.INFO, names + " changed on disk: the diagram now uses the robot classes as they are."));
+			return actions;
 		}
 	}
 }
