@@ -462,6 +462,8 @@ describe('robolanes studio', () => {
             await page.locator('#messages .message', { hasText: 'service-robot.robotclass changed on disk' }).waitFor({ timeout: 10000 });
             await graspMarkers.first().waitFor();
             assert.match(await headLane.textContent(), /offers Snap\(\): string/);
+            await page.locator(visible('.tool-palette .tool-button'), { hasText: 'Clench()' }).waitFor({ timeout: 5000 });
+            assert.equal(await page.locator(visible('.tool-palette .tool-button'), { hasText: 'CloseGripper()' }).count(), 0, 'the palette follows');
             assert.equal(text('service-robot/grasp.lanes').includes('CloseGripper()'), true, 'the sequence is not changed');
         } finally {
             writeFileSync(join(workspace, file), original);

@@ -12,6 +12,7 @@ import {
     MessageAction,
     RoundedCornerNodeView,
     TYPES,
+    ToolPalette,
     TypeHintProvider,
     bindAsService,
     bindOrRebind,
@@ -26,6 +27,7 @@ import {
 import { ActionForm, MessageBanner } from './action-form';
 import { LaneTypeHintProvider } from './lane-type-hints';
 import { LanesModelTypes } from './lanes-model-types';
+import { LanesToolPalette, ROBOT_CLASSES_CHANGED } from './lanes-tool-palette';
 import { configurePatchModelCommand } from './patch-model';
 import { DependencyEdgeView, LaneView, LanesGraphView, VariablesView } from './lanes-views';
 
@@ -37,6 +39,8 @@ export const lanesDiagramModule = new FeatureModule(
         bindOrRebind(context, TYPES.LogLevel).toConstantValue(LogLevel.warn);
         bindAsService(context, TYPES.IContextMenuItemProvider, DeleteElementContextMenuItemProvider);
         rebind(TypeHintProvider).to(LaneTypeHintProvider).inSingletonScope();
+        rebind(ToolPalette).to(LanesToolPalette).inSingletonScope();
+        configureActionHandler(context, ROBOT_CLASSES_CHANGED, ToolPalette);
         bindAsService(context, TYPES.ISelectionListener, ActionForm);
         bind(MessageBanner).toSelf().inSingletonScope();
         configureActionHandler(context, MessageAction.KIND, MessageBanner);

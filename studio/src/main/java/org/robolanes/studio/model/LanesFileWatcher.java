@@ -37,6 +37,15 @@ public class LanesFileWatcher implements SourceModelWatcher {
 		}
 	}
 
+	/** To the client: a robot class changed on disk, so its palette, which lists what it offers, is out of date. */
+	public static final class RobotClassesChangedAction extends Action {
+		public static final String KIND = "robolanesRobotClassesChanged";
+
+		public RobotClassesChangedAction() {
+			super(KIND);
+		}
+	}
+
 	@Inject
 	private LanesModelState state;
 
@@ -137,6 +146,7 @@ public class LanesFileWatcher implements SourceModelWatcher {
 			}
 			document.reloadRobotClasses();
 			List<Action> actions = new ArrayList<>(submission.submitModel());
+			actions.add(new RobotClassesChangedAction());
 			String names = changed.stream().map(path -> path.getFileName().toString()).collect(Collectors.joining(", "));
 			actions.add(new MessageAction(Severity.INFO, names + " changed on disk: the diagram now uses the robot classes as they are."));
 			return actions;
