@@ -59,10 +59,19 @@ public final class Labels {
 		return definition.getName() + parametersAndResult(definition);
 	}
 
+	/** {@code Base.MoveTo(target: Vector3): bool}: the action as a sequence calls it. */
+	public static String qualifiedSignature(ActionDefinition definition) {
+		return (definition.getResource() == null ? "" : definition.getResource().getName() + ".") + signature(definition);
+	}
+
+	/** {@code target: Vector3} */
+	public static String parameter(Parameter parameter) {
+		return parameter.getName() + ": " + Types.nameOf(parameter.getType());
+	}
+
 	/** {@code (target: Vector3): bool}: the signature without the action's name. */
 	public static String parametersAndResult(ActionDefinition definition) {
-		String parameters = definition.getParameters().stream().map(p -> p.getName() + ": " + Types.nameOf(p.getType()))
-				.collect(Collectors.joining(", "));
+		String parameters = definition.getParameters().stream().map(Labels::parameter).collect(Collectors.joining(", "));
 		return "(" + parameters + ")" + (definition.getReturnType() == null ? "" : ": " + Types.nameOf(definition.getReturnType()));
 	}
 

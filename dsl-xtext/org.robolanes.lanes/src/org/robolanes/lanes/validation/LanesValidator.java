@@ -37,6 +37,7 @@ import org.robolanes.analysis.ConcurrencyReport.UninitializedRead;
 import org.robolanes.analysis.ConcurrencyReport.UnorderedOnResource;
 import org.robolanes.analysis.Exclusions;
 import org.robolanes.analysis.IssueCodes;
+import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.Types;
 import org.robolanes.analysis.VariableAccesses;
 import org.robolanes.lanes.scoping.ImportedFiles;
@@ -336,7 +337,7 @@ public class LanesValidator extends AbstractLanesValidator {
 
 	private static String signature(ActionDefinition definition) {
 		return definition.getResource().getName() + "." + definition.getName() + "("
-				+ definition.getParameters().stream().map(p -> p.getName() + ": " + Types.nameOf(p.getType())).collect(Collectors.joining(", "))
+				+ definition.getParameters().stream().map(Labels::parameter).collect(Collectors.joining(", "))
 				+ ")";
 	}
 

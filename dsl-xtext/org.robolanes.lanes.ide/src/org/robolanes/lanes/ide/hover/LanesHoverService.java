@@ -44,7 +44,7 @@ public class LanesHoverService extends RobotClassHoverService {
 
 	private static String calls(ActionDefinition definition) {
 		return definition == null || definition.eIsProxy() ? ""
-				: "\n// calls " + qualifiedSignature(definition) + durationClause(definition.getDuration());
+				: "\n// calls " + Labels.qualifiedSignature(definition) + durationClause(definition.getDuration());
 	}
 
 	private static String repeat(Repeat repeat) {

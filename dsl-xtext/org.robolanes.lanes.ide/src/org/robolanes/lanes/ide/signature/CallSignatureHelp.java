@@ -23,7 +23,6 @@ import org.robolanes.ActionDefinition;
 import org.robolanes.Argument;
 import org.robolanes.Parameter;
 import org.robolanes.analysis.Labels;
-import org.robolanes.analysis.Types;
 import org.robolanes.lanes.services.LanesGrammarAccess;
 
 import com.google.inject.Inject;
@@ -52,9 +51,9 @@ public class CallSignatureHelp implements ISignatureHelpService {
 		}
 		ActionDefinition definition = action.getDefinition();
 		List<ParameterInformation> parameters = definition.getParameters().stream()
-				.map(parameter -> new ParameterInformation(parameter.getName() + ": " + Types.nameOf(parameter.getType()))).toList();
-		String label = (definition.getResource() == null ? "" : definition.getResource().getName() + ".") + Labels.signature(definition);
-		return new SignatureHelp(List.of(new SignatureInformation(label, (String) null, parameters)), 0, activeParameter(action, offset));
+				.map(parameter -> new ParameterInformation(Labels.parameter(parameter))).toList();
+		return new SignatureHelp(List.of(new SignatureInformation(Labels.qualifiedSignature(definition), (String) null, parameters)), 0,
+				activeParameter(action, offset));
 	}
 
 	private boolean withinParentheses(Action action, int offset) {

@@ -39,10 +39,10 @@ public class RobotClassHoverService extends HoverService {
 	/** How the element reads where it is declared, or {@code null} when it is not a declaration. */
 	protected String declaration(EObject element) {
 		if (element instanceof ActionDefinition definition) {
-			return qualifiedSignature(definition) + durationClause(definition.getDuration()) + exclusions(definition);
+			return Labels.qualifiedSignature(definition) + durationClause(definition.getDuration()) + exclusions(definition);
 		}
 		if (element instanceof Parameter parameter && parameter.eContainer() instanceof ActionDefinition definition) {
-			return "// parameter of " + qualifiedSignature(definition) + "\n" + typed(parameter.getName(), parameter.getType());
+			return "// parameter of " + Labels.qualifiedSignature(definition) + "\n" + typed(parameter.getName(), parameter.getType());
 		}
 		if (element instanceof Field field && field.eContainer() instanceof StructType struct) {
 			return "// field of " + struct.getName() + "\n" + typed(field.getName(), field.getType());
@@ -62,12 +62,6 @@ public class RobotClassHoverService extends HoverService {
 			return primitive.getName() + "\n// a primitive type";
 		}
 		return null;
-	}
-
-	/** {@code Base.MoveTo(target: Vector3): bool}: the action as a sequence calls it. */
-	protected static String qualifiedSignature(ActionDefinition definition) {
-		ResourceComponent resource = definition.getResource();
-		return (resource == null ? "" : resource.getName() + ".") + Labels.signature(definition);
 	}
 
 	/** {@code  duration 2 .. 6 s} as written after a signature or call, or nothing when there is no (valid) duration. */
