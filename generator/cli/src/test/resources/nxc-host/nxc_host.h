@@ -75,4 +75,9 @@ static long RL_Rand(long n)    /* the brick's generator, with 32-bit wrap-around
     return r;
 }
 #define RL_POLL() Wait(1)
+#ifndef RL_TIME_PERMILLE
+#define RL_TIME_PERMILLE 1000
+#endif
+#define RL_SIM_WAIT(low, high) do { long rl_sim_ms = (low) + RL_Rand((high) - (low) + 1); \
+    Wait(rl_sim_ms / 1000 * RL_TIME_PERMILLE + rl_sim_ms % 1000 * RL_TIME_PERMILLE / 1000); } while (0)
 #endif

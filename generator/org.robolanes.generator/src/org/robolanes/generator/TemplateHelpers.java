@@ -106,6 +106,12 @@ public final class TemplateHelpers {
 		return List.of(BigDecimal.valueOf(range.minimum()).toPlainString(), BigDecimal.valueOf(range.maximum()).toPlainString());
 	}
 
+	/** The same range in whole milliseconds, for targets that wait in them (NXC's {@code Wait}). */
+	public List<Long> durationMillis(Action action) {
+		TimeRange range = ActionDurations.of(action);
+		return List.of(Math.round(range.minimum() * 1000), Math.round(range.maximum() * 1000));
+	}
+
 	/** The arguments of a call in the order of the definition's parameters (a template writes calls positionally). */
 	public List<Expression> arguments(Action action) {
 		List<Expression> values = new ArrayList<>();

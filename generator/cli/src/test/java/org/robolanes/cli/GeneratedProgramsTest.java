@@ -20,8 +20,10 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.robolanes.Action;
 import org.robolanes.Sequence;
 import org.robolanes.analysis.RunLogChecker;
+import org.robolanes.analysis.timing.ActionDurations;
 import org.robolanes.analysis.timing.Schedule;
 import org.robolanes.analysis.timing.TimingAnalysis;
 import org.robolanes.generator.TemplateHelpers;
@@ -87,10 +89,13 @@ class GeneratedProgramsTest {
 			case "nxc" -> {
 				run("nbc", "-sm-", "-O=" + name + ".rxe", name + ".nxc");
 				run("nbc", "-sm-", "-D=RL_SIM", "-O=" + name + "-simulated.rxe", name + ".nxc");
+				long permille = Math.max(1, Math.round(Double.parseDouble(timeScale) * 1000));
 				run("gcc", "-O1", "-Wall", "-Werror", "-Wno-unused-function", "-Wno-unused-variable", "-pthread", "-I.", "-I" + NXC_HOST,
-						"-DRL_PROGRAM=\"" + name + ".nxc\"", NXC_HOST.resolve("host_main.c").toString(), "-o", "host-" + name);
+						"-DRL_PROGRAM=\"" + name + ".nxc\"", "-DRL_TIME_PERMILLE=" + permille, NXC_HOST.resolve("host_main.c").toString(), "-o",
+						"host-" + name);
 				for (int seed = 1; seed <= SEEDS; seed++) {
 					logs.add(run("./host-" + name, "--seed", "" + seed, "--iterations", "" + iterations));
+					assertEveryActionTookItsDuration(sequence, logs.get(logs.size() - 1), permille);
 				}
 			}
 			case "csharp" -> {
@@ -111,6 +116,27 @@ class GeneratedProgramsTest {
 		for (List<String> log : logs) {
 			assertEquals(List.of(), RunLogChecker.check(sequence, log, iterations), () -> "run log:\n" + String.join("\n", log));
 			assertTrue(log.stream().anyMatch(line -> line.contains(" START ")), "the program ran");
+		}
+	}
+
+	/** Each action of a simulated NXC run took at least its shortest declared duration, scaled ({@code Wait} takes whole ms). */
+	private static void assertEveryActionTookItsDuration(Sequence sequence, List<String> log, long permille) {
+		Map<String, Double> started = new HashMap<>();
+		for (String line : log) {
+			String[] fields = line.split(" ");
+			if (fields.length != 5 || !fields[1].equals("START") && !fields[1].equals("FINISH")) {
+				continue;
+			}
+			String run = fields[2] + " " + fields[4];
+			double time = Double.parseDouble(fields[0]);
+			if (fields[1].equals("START")) {
+				started.put(run, time);
+			} else {
+				Action action = sequence.getActions().stream().filter(a -> a.getName().equals(fields[2])).findFirst().orElseThrow();
+				double shortest = ActionDurations.of(action).minimum() * permille;
+				double took = time - started.get(run);
+				assertTrue(took >= shortest - 1.5, () -> run + " took " + took + " ms, less than its " + shortest + " ms:\n" + String.join("\n", log));
+			}
 		}
 	}
 
