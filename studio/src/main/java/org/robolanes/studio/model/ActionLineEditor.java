@@ -261,7 +261,10 @@ final class ActionLineEditor {
 		}
 		int lineEnd = endOfLine(node.getEndOffset());
 		int at = lineEnd >= 0 ? lineEnd : node.getEndOffset();
-		replacements.add(new Replacement(at, at, "\n" + indentation + serializer.serialize(action, FORMATTED).strip()));
+		// In a file with Windows line ends, the new line gets them too (and goes before the line's '\r').
+		String lineBreak = text.contains("\r\n") ? "\r\n" : "\n";
+		at = at > 0 && at < text.length() && text.charAt(at - 1) == '\r' ? at - 1 : at;
+		replacements.add(new Replacement(at, at, lineBreak + indentation + serializer.serialize(action, FORMATTED).strip()));
 		return true;
 	}
 

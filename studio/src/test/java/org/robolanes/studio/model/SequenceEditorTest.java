@@ -206,6 +206,20 @@ class SequenceEditorTest {
 	}
 
 	@Test
+	void aFileWithWindowsLineEndsKeepsThemOnNewAndChangedLines() throws IOException {
+		Path file = folder.resolve("pick.lanes");
+		Files.writeString(file, SEQUENCE.replace("\n", "\r\n"));
+		document = LanesDocument.open(file);
+		String text = edit(sequence -> {
+			sequence.getActions().add(3, newOpen(sequence, "open2"));
+			deleting("go").accept(sequence);
+		});
+		assertEquals(SEQUENCE.replace("// then grip\n", "// then grip\n    open2: Gripper.Open()\n")
+				.replace("    go:    Base.MoveTo(target = there) -> arrived // drive first\n", "").replace("after go, open", "after open")
+				.replace("\n", "\r\n"), text);
+	}
+
+	@Test
 	void aDependencyAddedToTheLastActionStaysOnItsLine() {
 		String text = edit(sequence -> action(sequence, "back").getAfter().add(action(sequence, "open")));
 		assertEquals(SEQUENCE.replace("after close\n}", "after close, open\n}"), text);
