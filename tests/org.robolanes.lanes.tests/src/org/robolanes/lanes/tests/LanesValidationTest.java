@@ -462,6 +462,17 @@ class LanesValidationTest {
 	}
 
 	@Test
+	void aLetterOutsideAsciiInANameSaysWhichAndWhatNamesAreMadeOf() {
+		assertDiagnostic(validate("sequence S for Bot {\n    größe: Arm.Open()\n}\n"), IssueCodes.SYNTAX_ERROR, Severity.ERROR, 2,
+				"'ö' (U+00F6) cannot be written here: names use only a-z, A-Z, 0-9 and _");
+	}
+
+	@Test
+	void aByteOrderMarkBeforeTheSequenceIsWhitespace() {
+		assertClean(validate("\uFEFFsequence S for Bot {\n    a: Arm.Open()\n}\n"));
+	}
+
+	@Test
 	void anIntLiteralTooLargeForIntIsReported() {
 		assertDiagnostic(validate("sequence S for Bot {\n    var n: int = 99999999999\n}\n"), IssueCodes.SYNTAX_ERROR, Severity.ERROR, 2,
 				"does not fit in an int");

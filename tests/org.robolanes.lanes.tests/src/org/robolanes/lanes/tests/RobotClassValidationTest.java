@@ -35,6 +35,11 @@ class RobotClassValidationTest {
 	}
 
 	@Test
+	void aByteOrderMarkBeforeTheRobotClassIsWhitespace() {
+		assertClean(validate("\uFEFFrobot class R\nresource Arm { action Open() }\n"));
+	}
+
+	@Test
 	void twoResourcesOfOneNameAreADuplicate() {
 		List<Issue> issues = validate("""
 				robot class R
