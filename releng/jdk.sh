@@ -50,7 +50,7 @@ export ROBOLANES_JAVA_OPTS="${ROBOLANES_JAVA_OPTS:-}"
 # robolanes_command_options COMMAND sets robolanes_command_opts, the JVM options of one robolanes
 # command. The studio compiles with C1 only: its work comes in bursts while someone waits for it,
 # and on two cores C2's compilations took the CPU the browser needed for the first diagram (1,000
-# actions: 1.4-1.5 s instead of 1.75-2.05 s to first paint, edits as fast). Batch commands keep C2:
+# actions: 1.4-1.65 s instead of 1.75-2.05 s to first paint, edits as fast). Batch commands keep C2:
 # without it generating 10k actions takes half as long again. ROBOLANES_JAVA_OPTS comes after these.
 robolanes_command_options() {
     case "${1:-}" in
