@@ -17,6 +17,7 @@ import org.robolanes.Variable;
 import org.robolanes.robotclass.formatting2.DurationLayout;
 import org.robolanes.robotclass.formatting2.ParenthesesLayout;
 import org.robolanes.robotclass.formatting2.Indentation;
+import org.robolanes.robotclass.formatting2.LineEnds;
 
 /**
  * Lays out sequences as the shipped examples are written: one import, variable or action per line,
@@ -29,6 +30,7 @@ public class LanesFormatter extends AbstractJavaFormatter {
 
 	@Override
 	protected void initialize(FormatterRequest request) {
+		LineEnds.asTheFileHas(request);
 		Indentation.fourSpacesUnlessAsked(request);
 		super.initialize(request);
 	}

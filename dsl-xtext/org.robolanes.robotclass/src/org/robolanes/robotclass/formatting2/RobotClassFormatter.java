@@ -29,6 +29,7 @@ public class RobotClassFormatter extends AbstractJavaFormatter {
 
 	@Override
 	protected void initialize(FormatterRequest request) {
+		LineEnds.asTheFileHas(request);
 		Indentation.fourSpacesUnlessAsked(request);
 		super.initialize(request);
 	}

@@ -17,6 +17,15 @@ class LanesFormattingTest {
 	private FormatterTestHelper formatter;
 
 	@Test
+	void aFileWithWindowsLineEndsKeepsThem() {
+		formatter.assertFormatted(request -> {
+			request.setUseSerializer(false);
+			request.setToBeFormatted("sequence Shift for Press {\r\n  stamp: Ram.Stamp()\r\n\r\n\r\n\r\n  lift: Ram.Lift()}\r\n");
+			request.setExpectation("sequence Shift for Press {\r\n    stamp: Ram.Stamp()\r\n\r\n    lift: Ram.Lift()\r\n}\r\n");
+		});
+	}
+
+	@Test
 	void durationsAreWrittenAsTheReadmeWritesThem() {
 		formatter.assertFormatted(request -> {
 			request.setUseSerializer(false);

@@ -236,6 +236,15 @@ class LspFeaturesTest {
 		assertEquals(written.replace("ServiceRobot", "UntidyRobot"), formatted(scratch, untidy.replace("ServiceRobot", "UntidyRobot")));
 	}
 
+	@Test
+	void formattingAFileWithWindowsLineEndsKeepsThem() throws Exception {
+		String written = Files.readString(robotClass).replace("ServiceRobot", "WindowsRobot").replace("\n", "\r\n");
+		Path scratch = workspace.resolve("service-robot/windows.robotclass");
+		String untidy = written.replace("\r\n    ", "\r\n").replace("}\r\nresource", "} resource");
+		Files.writeString(scratch, untidy);
+		assertEquals(written, formatted(scratch, untidy));
+	}
+
 	@ParameterizedTest
 	@MethodSource("org.robolanes.cli.LspDiagnosticsTest#examples")
 	void formattingAShippedExampleChangesNothing(String example) throws Exception {
