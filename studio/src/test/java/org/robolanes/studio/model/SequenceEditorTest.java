@@ -220,6 +220,21 @@ class SequenceEditorTest {
 	}
 
 	@Test
+	void theChangeSerializerKeepsWindowsLineEndsToo() throws IOException {
+		Path file = folder.resolve("pick.lanes");
+		Files.writeString(file, SEQUENCE.replace("\n", "\r\n"));
+		document = LanesDocument.open(file);
+		String text = edit(sequence -> {
+			var extra = RobolanesFactory.eINSTANCE.createVariable();
+			extra.setName("extra");
+			extra.setType(sequence.getVariables().get(2).getType());
+			sequence.getVariables().add(extra);
+		});
+		assertTrue(text.contains("    var extra: bool\r\n"), text);
+		assertTrue(!text.replace("\r\n", "").contains("\n"), "every line ends in CR LF:\n" + text);
+	}
+
+	@Test
 	void aDependencyAddedToTheLastActionStaysOnItsLine() {
 		String text = edit(sequence -> action(sequence, "back").getAfter().add(action(sequence, "open")));
 		assertEquals(SEQUENCE.replace("after close\n}", "after close, open\n}"), text);
