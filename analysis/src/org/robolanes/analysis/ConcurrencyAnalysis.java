@@ -9,6 +9,7 @@ import java.util.HashMap;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.BiFunction;
 import java.util.function.IntConsumer;
 
 import org.robolanes.Action;
@@ -36,8 +37,8 @@ import org.robolanes.analysis.ConcurrencyReport.UnorderedOnResource;
  * forward sweep over the graph sets, for every component, a 64-bit word saying which of those 64
  * reach it. The sources of the block are also gathered into 64-bit masks per lane, per definition and
  * per variable; every later action then answers each rule with a few mask operations, whatever the
- * number of pairs. Time is O((n + e) n / 64), memory O(n) besides what is found (actions unordered
- * on a resource take a bit per pair).
+ * number of pairs. Time is O((n + e) n / 64), memory O(n) besides what is found (a bit per pair of
+ * actions in conflict).
  * <p>
  * Actions on a cycle never start, so nothing is said about their order or overlaps: the cycle
  * is reported, and the rest follows once it is broken.
@@ -402,20 +403,19 @@ public class ConcurrencyAnalysis {
 		}
 
 		private List<UnorderedOnResource> unorderedOnResource() {
-			List<UnorderedOnResource> result = new ArrayList<>();
-			for (int b = 0; b < unorderedBefore.length; b++) {
-				if (unorderedBefore[b] != null) {
-					result.add(new UnorderedOnResource(graph.action(b).getLane(), actions(unorderedBefore[b]), graph.action(b)));
-				}
-			}
-			return List.copyOf(result);
+			return perAction(unorderedBefore, (earlier, action) -> new UnorderedOnResource(action.getLane(), earlier, action));
 		}
 
 		private List<ForbiddenOverlap> forbiddenOverlaps() {
-			List<ForbiddenOverlap> result = new ArrayList<>();
-			for (int b = 0; b < overlapsBefore.length; b++) {
-				if (overlapsBefore[b] != null) {
-					result.add(new ForbiddenOverlap(actions(overlapsBefore[b]), graph.action(b)));
+			return perAction(overlapsBefore, ForbiddenOverlap::new);
+		}
+
+		/** One finding per action with actions before it, in file order. */
+		private <T> List<T> perAction(BitSet[] before, BiFunction<List<Action>, Action, T> finding) {
+			List<T> result = new ArrayList<>();
+			for (int b = 0; b < before.length; b++) {
+				if (before[b] != null) {
+					result.add(finding.apply(actions(before[b]), graph.action(b)));
 				}
 			}
 			return List.copyOf(result);

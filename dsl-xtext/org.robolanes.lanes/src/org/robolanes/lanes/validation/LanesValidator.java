@@ -206,10 +206,6 @@ public class LanesValidator extends AbstractLanesValidator {
 		}
 	}
 
-	/**
-	 * Each of these checks that concern pairs of actions reports once per action, at the later of each
-	 * pair, naming the nearest action before it and how many more there are (see {@link ConcurrencyReport}).
-	 */
 	@Check
 	public void checkNoForbiddenOverlap(Sequence sequence) {
 		for (ForbiddenOverlap overlap : report(sequence).forbiddenOverlaps()) {
@@ -311,7 +307,11 @@ public class LanesValidator extends AbstractLanesValidator {
 				key -> concurrencyAnalysis.analyse(sequence));
 	}
 
-	/** The sentence about the earlier actions but the nearest (the last), or nothing if there are none. */
+	/**
+	 * The checks about pairs of actions report once per action, at the later of each pair, naming the
+	 * nearest action before it (see {@link ConcurrencyReport}); this is their sentence about the other
+	 * earlier actions, or nothing if there are none.
+	 */
 	private static String more(List<Action> earlier, String before, String after) {
 		return earlier.size() < 2 ? "" : before + names(earlier.subList(0, earlier.size() - 1)) + after;
 	}
