@@ -175,16 +175,21 @@ public final class LanesDocument {
 	}
 
 	/**
-	 * Remembers the robot classes of the current model. After an edit, only those it loaded anew are
-	 * added: the others keep the stamps of the versions loaded, so that a change is not taken for seen.
+	 * Remembers the robot classes of the current model: after opening or reloading, those it loaded and
+	 * those in the file's folder. After an edit, only those it loaded anew (an import added) are added,
+	 * with no look at the disk otherwise: the others keep the stamps of the versions loaded, so that a
+	 * change is not taken for seen, and a new file in the folder is the watcher's to notice.
 	 */
 	private void rememberRobotClasses(boolean adding) {
-		List<Path> loaded = Stream.concat(current.resource.getResourceSet().getResources().stream().map(Resource::getURI)
-				.filter(uri -> uri.isFile() && "robotclass".equals(uri.fileExtension())).map(uri -> Path.of(uri.toFileString())),
-				robotClassesBeside()).map(path -> path.toAbsolutePath().normalize()).distinct().toList();
 		Map<Path, FileTime> remembered = adding ? new HashMap<>(robotClasses) : new HashMap<>();
-		stamps(loaded).forEach(remembered::putIfAbsent);
-		robotClasses = Map.copyOf(remembered);
+		Stream<Path> loaded = current.resource.getResourceSet().getResources().stream().map(Resource::getURI)
+				.filter(uri -> uri.isFile() && "robotclass".equals(uri.fileExtension())).map(uri -> Path.of(uri.toFileString()).toAbsolutePath().normalize());
+		List<Path> unknown = (adding ? loaded : Stream.concat(loaded, robotClassesBeside())).distinct().filter(path -> !remembered.containsKey(path))
+				.toList();
+		if (!adding || !unknown.isEmpty()) {
+			remembered.putAll(stamps(unknown));
+			robotClasses = Map.copyOf(remembered);
+		}
 	}
 
 	private Stream<Path> robotClassesBeside() {
