@@ -83,13 +83,14 @@ class GeneratedProgramsTest {
 		String name = sequence.getName();
 		int declared = new TemplateHelpers().iterations(sequence);
 		int iterations = declared < 0 ? FOREVER : declared;
-		String timeScale = String.valueOf(ITERATION_SECONDS / TimingAnalysis.analyse(sequence, 1, 0, 1).nominal().makespan());
+		double scale = ITERATION_SECONDS / TimingAnalysis.analyse(sequence, 1, 0, 1).nominal().makespan();
+		String timeScale = String.valueOf(scale);
 		List<List<String>> logs = new ArrayList<>();
 		switch (target) {
 			case "nxc" -> {
 				run("nbc", "-sm-", "-O=" + name + ".rxe", name + ".nxc");
 				run("nbc", "-sm-", "-D=RL_SIM", "-O=" + name + "-simulated.rxe", name + ".nxc");
-				long permille = Math.max(1, Math.round(Double.parseDouble(timeScale) * 1000));
+				long permille = Math.max(1, Math.round(scale * 1000));
 				run("gcc", "-O1", "-Wall", "-Werror", "-Wno-unused-function", "-Wno-unused-variable", "-pthread", "-I.", "-I" + NXC_HOST,
 						"-DRL_PROGRAM=\"" + name + ".nxc\"", "-DRL_TIME_PERMILLE=" + permille, NXC_HOST.resolve("host_main.c").toString(), "-o",
 						"host-" + name);

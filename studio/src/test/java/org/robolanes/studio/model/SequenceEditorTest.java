@@ -205,11 +205,16 @@ class SequenceEditorTest {
 		assertEquals(SEQUENCE.replace("// then grip\n", "// then grip\n    open2: Gripper.Open()\n"), text);
 	}
 
-	@Test
-	void aFileWithWindowsLineEndsKeepsThemOnNewAndChangedLines() throws IOException {
+	/** The sequence again, as a file written on Windows. */
+	private void openWithWindowsLineEnds() throws IOException {
 		Path file = folder.resolve("pick.lanes");
 		Files.writeString(file, SEQUENCE.replace("\n", "\r\n"));
 		document = LanesDocument.open(file);
+	}
+
+	@Test
+	void aFileWithWindowsLineEndsKeepsThemOnNewAndChangedLines() throws IOException {
+		openWithWindowsLineEnds();
 		String text = edit(sequence -> {
 			sequence.getActions().add(3, newOpen(sequence, "open2"));
 			deleting("go").accept(sequence);
@@ -221,9 +226,7 @@ class SequenceEditorTest {
 
 	@Test
 	void theChangeSerializerKeepsWindowsLineEndsToo() throws IOException {
-		Path file = folder.resolve("pick.lanes");
-		Files.writeString(file, SEQUENCE.replace("\n", "\r\n"));
-		document = LanesDocument.open(file);
+		openWithWindowsLineEnds();
 		String text = edit(sequence -> {
 			var extra = RobolanesFactory.eINSTANCE.createVariable();
 			extra.setName("extra");
