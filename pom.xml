@@ -40,6 +40,7 @@
   <modules>
     <module>model</module>
     <module>analysis</module>
+    <module>edit</module>
     <module>dsl-xtext/org.robolanes.robotclass</module>
     <module>dsl-xtext/org.robolanes.robotclass.ide</module>
     <module>dsl-xtext/org.robolanes.lanes</module>
@@ -53,7 +54,7 @@
     <module>tests/org.robolanes.design.tests</module>
     <module>tests/org.robolanes.ui.tests</module>
     <module>studio</module>
-    <module>generator/cli</module>
+    <module>cli</module>
     <module>bench</module>
     <module>updatesite/org.robolanes.feature</module>
     <module>updatesite/org.robolanes.design.feature</module>

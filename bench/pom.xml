@@ -13,7 +13,7 @@
 
   <dependencies>
     <dependency>
-      <!-- Run against the shaded tool, generator/cli/target/robolanes.jar (see bench/build.sh). -->
+      <!-- Run against the shaded tool, cli/target/robolanes.jar (see bench/build.sh). -->
       <groupId>org.robolanes</groupId><artifactId>org.robolanes.cli</artifactId><version>${project.version}</version>
       <scope>provided</scope>
     </dependency>

@@ -10,6 +10,6 @@
    <extension point="org.eclipse.emf.ecore.protocol_parser">
       <parser
             protocolName="robolanes"
-            class="org.robolanes.util.PrimitiveTypes$ResourceFactory"/>
+            class="org.robolanes.library.PrimitiveTypes$ResourceFactory"/>
    </extension>
 </plugin>

@@ -9,7 +9,7 @@ import { chromium } from 'playwright-core';
 
 const here = dirname(fileURLToPath(import.meta.url));
 export const repository = resolve(here, '../../..');
-export const jar = process.env.ROBOLANES_JAR ?? join(repository, 'generator/cli/target/robolanes.jar');
+export const jar = process.env.ROBOLANES_JAR ?? join(repository, 'cli/target/robolanes.jar');
 // The JDK the project's scripts choose (21 or newer), its options with the start-up cache (made first
 // if needed) and the studio's own, as ./robolanes would run the jar.
 const [jdk, options, studioOptions] = spawnSync('bash', ['-c', '. releng/jdk.sh >/dev/null && . releng/aot.sh && robolanes_aot_options "$0" examples >&2;'

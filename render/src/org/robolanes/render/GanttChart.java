@@ -7,10 +7,10 @@ import java.util.Set;
 
 import org.robolanes.Action;
 import org.robolanes.ResourceComponent;
-import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.Schedule;
 import org.robolanes.analysis.timing.TimeRange;
 import org.robolanes.analysis.timing.TimingAnalysis;
+import org.robolanes.edit.Labels;
 import org.robolanes.render.layout.LaneLayout;
 import org.robolanes.render.layout.TextMetrics;
 

@@ -9,13 +9,13 @@ import org.robolanes.Action;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
-import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
+import org.robolanes.edit.Labels;
 import org.robolanes.render.layout.ActionBox;
-import org.robolanes.render.layout.LaneLayout;
-import org.robolanes.render.layout.VariableGrid;
 import org.robolanes.render.layout.LaneLayout.Box;
 import org.robolanes.render.layout.LaneLayout.Lane;
+import org.robolanes.render.layout.LaneLayout;
+import org.robolanes.render.layout.VariableGrid;
 
 /**
  * The lane picture of a sequence as a static SVG, with the editor's layout: {@link LaneLayout},

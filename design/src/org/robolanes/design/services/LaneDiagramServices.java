@@ -5,9 +5,9 @@ import org.robolanes.Action;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
-import org.robolanes.analysis.Labels;
-import org.robolanes.analysis.SequenceNames;
-import org.robolanes.analysis.Values;
+import org.robolanes.edit.Labels;
+import org.robolanes.edit.SequenceNames;
+import org.robolanes.edit.Values;
 
 /**
  * The Java services of the Lane Diagram ({@code description/robolanes.odesign}), called from its AQL

@@ -2,7 +2,7 @@ package org.robolanes.robotclass;
 
 import org.eclipse.emf.ecore.EPackage;
 import org.robolanes.RobolanesPackage;
-import org.robolanes.util.PrimitiveTypes;
+import org.robolanes.library.PrimitiveTypes;
 
 import com.google.inject.Injector;
 

@@ -14,9 +14,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 
+import org.robolanes.files.WritePause;
 import org.robolanes.generator.OutputPlan.Change;
 import org.robolanes.generator.OutputPlan.PlannedFile;
-import org.robolanes.util.WritePause;
 
 /**
  * Commits a plan to its output folder without ever leaving a half-written file: everything is

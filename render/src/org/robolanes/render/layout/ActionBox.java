@@ -2,8 +2,8 @@ package org.robolanes.render.layout;
 
 import org.robolanes.Action;
 import org.robolanes.Duration;
-import org.robolanes.analysis.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
+import org.robolanes.edit.Labels;
 import org.robolanes.render.layout.LaneLayout.Size;
 
 /**

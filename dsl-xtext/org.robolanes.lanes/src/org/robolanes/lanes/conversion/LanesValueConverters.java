@@ -4,7 +4,7 @@ import org.eclipse.xtext.conversion.IValueConverter;
 import org.eclipse.xtext.conversion.ValueConverter;
 import org.eclipse.xtext.conversion.ValueConverterException;
 import org.eclipse.xtext.nodemodel.INode;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.robotclass.conversion.DurationValueConverters;
 
 /** Number literals: range-checked ints, and floats always written with a decimal point; durations as in robot classes. */

@@ -37,7 +37,7 @@ import org.robolanes.analysis.ConcurrencyReport.UninitializedRead;
 import org.robolanes.analysis.ConcurrencyReport.UnorderedOnResource;
 import org.robolanes.analysis.Exclusions;
 import org.robolanes.analysis.IssueCodes;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.analysis.Types;
 import org.robolanes.analysis.VariableAccesses;
 import org.robolanes.lanes.scoping.ImportedFiles;

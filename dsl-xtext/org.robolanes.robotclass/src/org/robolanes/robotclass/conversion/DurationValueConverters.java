@@ -9,7 +9,7 @@ import org.eclipse.xtext.conversion.ValueConverter;
 import org.eclipse.xtext.conversion.ValueConverterException;
 import org.eclipse.xtext.nodemodel.INode;
 import org.robolanes.TimeUnit;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 
 /**
  * The numbers and units of durations, shared by both languages (their grammars have the same

@@ -15,7 +15,7 @@ import org.eclipse.xtext.scoping.impl.SimpleScope;
 import org.robolanes.ActionDefinition;
 import org.robolanes.ResourceComponent;
 import org.robolanes.RobotClass;
-import org.robolanes.util.PrimitiveTypes;
+import org.robolanes.library.PrimitiveTypes;
 
 /** The scopes both languages derive from a robot class. */
 public final class TypeScopes {

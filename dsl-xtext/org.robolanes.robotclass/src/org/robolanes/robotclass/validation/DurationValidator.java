@@ -6,7 +6,7 @@ import org.eclipse.xtext.validation.EValidatorRegistrar;
 import org.robolanes.Duration;
 import org.robolanes.RobolanesPackage.Literals;
 import org.robolanes.analysis.IssueCodes;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 
 /** Durations, wherever they are written: in robot classes and in sequences (both validators compose this one). */
 public class DurationValidator extends AbstractDeclarativeValidator {

@@ -6,7 +6,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.robolanes.FloatLiteral;
 import org.robolanes.RobolanesFactory;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 
 /** Labels (diagrams, pictures, hovers) write values as the sequence language does. */
 class LabelsTest {

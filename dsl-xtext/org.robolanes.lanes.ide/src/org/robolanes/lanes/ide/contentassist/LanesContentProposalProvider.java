@@ -35,7 +35,7 @@ import org.robolanes.Sequence;
 import org.robolanes.StructType;
 import org.robolanes.TypedElement;
 import org.robolanes.Variable;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.analysis.Types;
 import org.robolanes.robotclass.ide.contentassist.RobotClassContentProposalProvider;
 

@@ -8,7 +8,7 @@ import org.robolanes.ActionDefinition;
 import org.robolanes.Repeat;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
 import org.robolanes.robotclass.ide.hover.RobotClassHoverService;
 

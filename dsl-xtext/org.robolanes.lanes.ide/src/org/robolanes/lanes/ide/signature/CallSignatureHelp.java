@@ -22,7 +22,7 @@ import org.robolanes.Action;
 import org.robolanes.ActionDefinition;
 import org.robolanes.Argument;
 import org.robolanes.Parameter;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.lanes.services.LanesGrammarAccess;
 
 import com.google.inject.Inject;

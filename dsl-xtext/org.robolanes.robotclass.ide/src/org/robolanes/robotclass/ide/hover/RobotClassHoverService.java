@@ -15,7 +15,7 @@ import org.robolanes.ResourceComponent;
 import org.robolanes.RobotClass;
 import org.robolanes.StructType;
 import org.robolanes.analysis.Exclusions;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.analysis.Types;
 
 /**

@@ -7,7 +7,7 @@ import org.robolanes.ActionDefinition;
 import org.robolanes.Duration;
 import org.robolanes.Sequence;
 import org.robolanes.TypedElement;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.analysis.Types;
 
 /**

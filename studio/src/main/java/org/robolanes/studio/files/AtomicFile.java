@@ -10,7 +10,7 @@ import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.PosixFileAttributeView;
 import java.util.UUID;
 
-import org.robolanes.util.WritePause;
+import org.robolanes.files.WritePause;
 
 /**
  * Writes a file so that it is never seen half-written: the text goes to a temporary file beside it,

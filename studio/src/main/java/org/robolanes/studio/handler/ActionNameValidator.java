@@ -3,7 +3,7 @@ package org.robolanes.studio.handler;
 import org.eclipse.glsp.graph.GModelElement;
 import org.eclipse.glsp.server.features.directediting.LabelEditValidator;
 import org.eclipse.glsp.server.features.directediting.ValidationStatus;
-import org.robolanes.analysis.SequenceNames;
+import org.robolanes.edit.SequenceNames;
 import org.robolanes.studio.model.LanesModelState;
 
 import com.google.inject.Inject;

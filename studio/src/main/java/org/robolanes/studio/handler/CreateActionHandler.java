@@ -14,8 +14,8 @@ import org.robolanes.ActionDefinition;
 import org.robolanes.ResourceComponent;
 import org.robolanes.RobolanesFactory;
 import org.robolanes.Sequence;
-import org.robolanes.analysis.SequenceNames;
-import org.robolanes.analysis.Values;
+import org.robolanes.edit.SequenceNames;
+import org.robolanes.edit.Values;
 import org.robolanes.studio.utils.LanesModelTypes;
 
 /**

@@ -13,7 +13,7 @@ import org.robolanes.Parameter;
 import org.robolanes.RobolanesFactory;
 import org.robolanes.Sequence;
 import org.robolanes.Variable;
-import org.robolanes.analysis.Values;
+import org.robolanes.edit.Values;
 import org.robolanes.studio.handler.ActionFormActions.EditActionCallOperation;
 
 /**

@@ -5,7 +5,7 @@ import java.util.Optional;
 import org.eclipse.emf.common.command.Command;
 import org.eclipse.glsp.server.features.directediting.ApplyLabelEditOperation;
 import org.robolanes.Action;
-import org.robolanes.analysis.SequenceNames;
+import org.robolanes.edit.SequenceNames;
 
 /** Renames an action by editing its name label; every {@code after} naming it follows. */
 public class RenameActionHandler extends SequenceEditHandler<ApplyLabelEditOperation> {

@@ -20,7 +20,7 @@ import org.robolanes.Sequence;
 import org.robolanes.Variable;
 import org.robolanes.analysis.ConcurrencyAnalysis;
 import org.robolanes.analysis.ConcurrencyReport;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.analysis.timing.ActionDurations;
 import org.robolanes.analysis.timing.Schedule;
 import org.robolanes.analysis.timing.TimingAnalysis;

@@ -11,7 +11,7 @@ import org.eclipse.glsp.server.features.toolpalette.ToolPaletteItemProvider;
 import org.robolanes.ActionDefinition;
 import org.robolanes.ResourceComponent;
 import org.robolanes.Sequence;
-import org.robolanes.analysis.Labels;
+import org.robolanes.edit.Labels;
 import org.robolanes.studio.model.LanesModelState;
 import org.robolanes.studio.utils.LanesModelTypes;
 

@@ -12,7 +12,7 @@ import java.nio.file.attribute.PosixFilePermissions;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
-import org.robolanes.util.WritePause;
+import org.robolanes.files.WritePause;
 import org.junit.jupiter.api.io.TempDir;
 
 class AtomicFileTest {

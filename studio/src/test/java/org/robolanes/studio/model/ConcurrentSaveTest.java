@@ -14,7 +14,7 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.robolanes.util.WritePause;
+import org.robolanes.files.WritePause;
 
 /** The studio and a text editor write the same file at the same time: neither edit is lost. */
 class ConcurrentSaveTest {

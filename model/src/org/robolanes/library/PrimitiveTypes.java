@@ -1,4 +1,4 @@
-package org.robolanes.util;
+package org.robolanes.library;
 
 import java.util.Map;
 

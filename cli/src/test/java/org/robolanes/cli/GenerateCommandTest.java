@@ -18,7 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 /** {@code robolanes generate} and {@code robolanes targets} as a user runs them from the repository root. */
 class GenerateCommandTest {
 
-	private static final String UNDER_TEST = "generator/cli/src/test/resources/targets-under-test/";
+	private static final String UNDER_TEST = "cli/src/test/resources/targets-under-test/";
 
 	@TempDir
 	Path out;

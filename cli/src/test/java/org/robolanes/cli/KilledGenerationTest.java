@@ -16,7 +16,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.robolanes.util.WritePause;
+import org.robolanes.files.WritePause;
 
 /**
  * {@code robolanes generate} in a real process, killed with SIGKILL while it writes (the write pause

@@ -1,4 +1,4 @@
-package org.robolanes.util;
+package org.robolanes.files;
 
 /**
  * A pause inside atomic writes, for tests that kill a real process while it writes: with

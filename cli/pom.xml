@@ -8,7 +8,7 @@
     <groupId>org.robolanes</groupId>
     <artifactId>org.robolanes.parent</artifactId>
     <version>0.1.0-SNAPSHOT</version>
-    <relativePath>../../pom.xml</relativePath>
+    <relativePath>../pom.xml</relativePath>
   </parent>
   <artifactId>org.robolanes.cli</artifactId>
   <packaging>jar</packaging>
@@ -34,6 +34,10 @@
     </dependency>
     <dependency>
       <groupId>org.robolanes</groupId><artifactId>org.robolanes.robotclass.ide</artifactId><version>${project.version}</version>
+      <exclusions><exclusion><groupId>*</groupId><artifactId>*</artifactId></exclusion></exclusions>
+    </dependency>
+    <dependency>
+      <groupId>org.robolanes</groupId><artifactId>org.robolanes.edit</artifactId><version>${project.version}</version>
       <exclusions><exclusion><groupId>*</groupId><artifactId>*</artifactId></exclusion></exclusions>
     </dependency>
     <dependency>

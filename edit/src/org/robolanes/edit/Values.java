@@ -1,4 +1,4 @@
-package org.robolanes.analysis;
+package org.robolanes.edit;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -18,6 +18,7 @@ import org.robolanes.StructLiteral;
 import org.robolanes.StructType;
 import org.robolanes.Variable;
 import org.robolanes.VariableReference;
+import org.robolanes.analysis.Types;
 
 /** Values the lane diagrams (studio and Sirius viewpoint) put into calls: defaults for new actions, and what a user picks or types. */
 public final class Values {

@@ -1,4 +1,4 @@
-package org.robolanes.analysis;
+package org.robolanes.edit;
 
 import java.util.Set;
 import java.util.regex.Pattern;

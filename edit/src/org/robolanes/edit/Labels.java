@@ -1,4 +1,4 @@
-package org.robolanes.analysis;
+package org.robolanes.edit;
 
 import java.math.BigDecimal;
 import java.util.stream.Collectors;
@@ -17,6 +17,7 @@ import org.robolanes.StringLiteral;
 import org.robolanes.StructLiteral;
 import org.robolanes.Variable;
 import org.robolanes.VariableReference;
+import org.robolanes.analysis.Types;
 
 /**
  * How model elements read in diagrams and pictures: an action's call as

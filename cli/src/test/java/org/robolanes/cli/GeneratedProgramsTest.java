@@ -40,7 +40,7 @@ class GeneratedProgramsTest {
 	private static final int SEEDS = 8;
 	/** How often a sequence that repeats for ever runs in a test. */
 	private static final int FOREVER = 3;
-	private static final Path NXC_HOST = Path.of("generator/cli/src/test/resources/nxc-host").toAbsolutePath();
+	private static final Path NXC_HOST = Path.of("cli/src/test/resources/nxc-host").toAbsolutePath();
 	/** Real seconds one iteration of a program under test takes: its model durations are scaled to it. */
 	private static final double ITERATION_SECONDS = 0.15;
 	/** Real seconds at least between two events the simulator puts at different times, in the agreement test. */
@@ -55,7 +55,7 @@ class GeneratedProgramsTest {
 
 	static Stream<Arguments> timedSequencesAndTargets() throws IOException {
 		List<Path> sequences = new ArrayList<>(shippedSequences());
-		sequences.add(Path.of("generator/cli/src/test/resources/timing/press-shift.lanes"));
+		sequences.add(Path.of("cli/src/test/resources/timing/press-shift.lanes"));
 		return everyPair(sequences, List.of("csharp", "python"));
 	}
 
