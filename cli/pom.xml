@@ -57,6 +57,8 @@
     <dependency><groupId>ch.qos.reload4j</groupId><artifactId>reload4j</artifactId></dependency>
     <!-- Guava needs it; Epsilon's POM excludes it from Guava, which would drop it from the jar. -->
     <dependency><groupId>com.google.guava</groupId><artifactId>failureaccess</artifactId></dependency>
+    <!-- The command line: each command's options declared once, help and usage errors made from them. -->
+    <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId><version>4.7.7</version></dependency>
     <!-- Epsilon runs on Xtext's ANTLR 3.2 runtime (pinned above), not the 3.5.2 its POM asks for. -->
     <dependency><groupId>org.eclipse.epsilon</groupId><artifactId>org.eclipse.epsilon.egl.engine</artifactId><version>${epsilon.version}</version></dependency>
     <dependency><groupId>org.eclipse.epsilon</groupId><artifactId>org.eclipse.epsilon.emc.emf</artifactId><version>${epsilon.version}</version></dependency>
@@ -71,6 +73,11 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource><directory>src/main/resources</directory></resource>
+      <!-- The version that "robolanes - -version" prints: the project's, filtered in (the jar and the tests read it alike). -->
+      <resource><directory>src/main/resources-filtered</directory><filtering>true</filtering></resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

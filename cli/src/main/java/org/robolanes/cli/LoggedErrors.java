@@ -11,7 +11,7 @@ import org.apache.log4j.spi.LoggingEvent;
 /**
  * Errors that Xtext or EMF logged instead of throwing while a command ran. Some of their failures
  * (a validator that crashes, for one) are caught and only logged; a command must not then report a
- * clean result, so {@link #failIfAny()} turns them into an internal error.
+ * clean result, so {@link #failIfAny()} turns them into an internal failure.
  */
 final class LoggedErrors extends AppenderSkeleton implements AutoCloseable {
 
@@ -40,11 +40,9 @@ final class LoggedErrors extends AppenderSkeleton implements AutoCloseable {
 	void failIfAny() {
 		if (!errors.isEmpty()) {
 			LoggingEvent first = errors.get(0);
-			IllegalStateException failure = new IllegalStateException(first.getRenderedMessage());
-			if (first.getThrowableInformation() != null) {
-				failure.initCause(first.getThrowableInformation().getThrowable());
-			}
-			throw failure;
+			Throwable cause = first.getThrowableInformation() == null ? null : first.getThrowableInformation().getThrowable();
+			throw new InternalFailure(first.getLoggerName() + " logged an error while checking: " + first.getRenderedMessage()
+					+ (cause == null ? "" : " (" + cause + ")"), cause);
 		}
 	}
 

@@ -2,57 +2,33 @@ package org.robolanes.cli;
 
 import java.io.InputStream;
 import java.io.PrintStream;
-import java.util.Arrays;
-import java.util.List;
+import java.io.PrintWriter;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Help;
+import picocli.CommandLine.IFactory;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
 
 /**
- * {@code robolanes COMMAND ...}: the RoboLanes command line. Exit codes: 0 success, 1 the models have
- * errors, 2 a usage or I/O problem, 3 an internal error. Problems are reported as sentences, never
- * as stack traces (set ROBOLANES_DEBUG=1 to see those).
+ * {@code robolanes COMMAND ...}: the RoboLanes command line. Each command is a class that declares its
+ * options and parameters (picocli annotations); the help and the usage errors are made from them, and
+ * {@link ExitCode} lists every exit code. Problems are reported as sentences, never as stack traces
+ * (set ROBOLANES_DEBUG=1 to see those).
  */
 public final class Main {
 
-	static final int OK = 0;
-	static final int MODEL_ERRORS = 1;
-	static final int USAGE = 2;
-	static final int INTERNAL = 3;
+	static final int OK = ExitCode.OK.code;
+	static final int MODEL_ERRORS = ExitCode.MODEL_ERRORS.code;
+	static final int USAGE = ExitCode.USAGE.code;
+	static final int INTERNAL = ExitCode.INTERNAL.code;
 
-	private static final String USAGE_TEXT = """
-			Usage: robolanes COMMAND [ARGUMENTS]
-
-			Commands:
-			  validate FILE|DIR... [--format text|json]
-			      Check robot classes (.robotclass) and sequences (.lanes); a folder means every
-			      RoboLanes file under it. Prints path:line:column: severity: message [code].
-			  generate FILE.lanes --target NAME|DIR -o DIR [--dry-run] [--check] [--trust-templates] [--target-path DIR]...
-			      Validate the sequence, then generate code for it with a target's templates.
-			      Nothing is written unless all of it could be generated. --check then runs the
-			      target's toolchain check (e.g. nbc for nxc) on the generated code. A target that
-			      is not built in runs only with --trust-templates: its templates can run any code.
-			  studio [--port N] FILE.lanes|DIR
-			      Open the lane editor in your browser: a server on 127.0.0.1 prints the URL.
-			  render FILE.lanes -o OUT.svg
-			      Draw the sequence's lanes as an SVG picture, with the lane editor's layout.
-			  simulate FILE.lanes [--runs N] [--seed S] [--iterations K] [--gantt OUT.svg|OUT.html] [--format text|json]
-			      How long the sequence takes, before it runs: schedule, critical path, slack, bounds,
-			      and with --runs a Monte Carlo distribution of the makespan.
-			  targets [--target-path DIR]...
-			      List the built-in targets and those in the target path (also $ROBOLANES_TARGET_PATH).
-			  lsp [--stdio]
-			      Serve both languages to an editor: the Language Server Protocol on standard input
-			      and output (diagnostics, completion, hover, definitions, symbols, formatting, colouring).
-
-			Exit codes: 0 no errors, 1 errors in the models, 2 usage or I/O problem.
-			""";
-
-	private final InputStream in;
-	private final PrintStream out;
-	private final PrintStream err;
+	private final Console console;
 
 	Main(InputStream in, PrintStream out, PrintStream err) {
-		this.in = in;
-		this.out = out;
-		this.err = err;
+		this.console = new Console(in, out, err);
 	}
 
 	public static void main(String[] args) {
@@ -60,32 +36,90 @@ public final class Main {
 	}
 
 	int run(String... args) {
-		if (args.length == 0 || List.of("-h", "--help", "help").contains(args[0])) {
-			(args.length == 0 ? err : out).print(USAGE_TEXT);
-			return args.length == 0 ? USAGE : OK;
-		}
-		List<String> arguments = Arrays.asList(args).subList(1, args.length);
+		CommandLine commandLine = commandLine(console);
 		try {
-			return switch (args[0]) {
-				case "validate" -> new ValidateCommand(out).run(arguments);
-				case "generate" -> new GenerateCommand(out, err).run(arguments);
-				case "targets" -> new TargetsCommand(out).run(arguments);
-				case "render" -> new RenderCommand(out).run(arguments);
-				case "simulate" -> new SimulateCommand(out, err).run(arguments);
-				case "studio" -> new StudioCommand(out).run(arguments);
-				case "lsp" -> new LspCommand(in, out, err).run(arguments);
-				default -> throw new UsageException("Unknown command '" + args[0] + "'. Run 'robolanes --help' for the commands.");
-			};
-		} catch (UsageException problem) {
-			err.println("robolanes: " + problem.getMessage());
+			return commandLine.execute(args);
+		} catch (StackOverflowError | LinkageError bug) {
+			// picocli passes on what is not an Exception.
+			return internalError(bug);
+		} finally {
+			console.out().flush();
+			console.err().flush();
+		}
+	}
+
+	/** The command tree, printing to the console, with RoboLanes' sentences for usage errors and failures. */
+	static CommandLine commandLine(Console console) {
+		CommandLine commandLine = new CommandLine(new Robolanes(console), new ConsoleFactory(console));
+		commandLine.setOut(new PrintWriter(console.out(), true)).setErr(new PrintWriter(console.err(), true)).setColorScheme(Help.defaultColorScheme(Help.Ansi.OFF))
+				.setParameterExceptionHandler(new UsageErrors(console)).setExecutionExceptionHandler((failure, command, parsed) -> failed(console, failure));
+		everyCommand(commandLine);
+		return commandLine;
+	}
+
+	private static void everyCommand(CommandLine command) {
+		command.getCommandSpec().usageMessage().exitCodeListHeading("%nExit codes:%n").exitCodeList(ExitCode.helpList());
+		command.getSubcommands().values().forEach(Main::everyCommand);
+	}
+
+	private static int failed(Console console, Exception failure) {
+		if (failure instanceof UsageException usage) {
+			console.err().println("robolanes: " + usage.getMessage());
 			return USAGE;
-		} catch (RuntimeException | LinkageError bug) {
-			err.println("robolanes: internal error: " + bug + ". Please report it, with the input that caused it"
-					+ " (run with ROBOLANES_DEBUG=1 for details).");
-			if (System.getenv("ROBOLANES_DEBUG") != null) {
-				bug.printStackTrace(err);
+		}
+		return internalError(console, failure);
+	}
+
+	private int internalError(Throwable bug) {
+		return internalError(console, bug);
+	}
+
+	/** One line, and the stack trace only when asked for: a bug report needs it, a user does not. */
+	private static int internalError(Console console, Throwable bug) {
+		String what = bug instanceof InternalFailure failure ? failure.getMessage()
+				: bug instanceof StackOverflowError ? "the stack overflowed (java.lang.StackOverflowError)" : bug.toString();
+		console.err().println("robolanes: internal error: " + what + ". Please report it, with the input that caused it (run with ROBOLANES_DEBUG=1 for details).");
+		if (System.getenv("ROBOLANES_DEBUG") != null) {
+			bug.printStackTrace(console.err());
+		}
+		return INTERNAL;
+	}
+
+	/** The root command: the list of commands, the version, and the usage when no command is given. */
+	@Command(name = "robolanes", mixinStandardHelpOptions = true, versionProvider = Version.class, sortOptions = false,
+			description = "Check, simulate, draw, edit and generate code for robot programs laid out as parallel action sequences on lanes.",
+			subcommands = { ValidateCommand.class, GenerateCommand.class, RunCommand.class, SimulateCommand.class, RenderCommand.class, StudioCommand.class,
+					TargetsCommand.class, LspCommand.class, CommandLine.HelpCommand.class },
+			footer = { "%nRun 'robolanes help COMMAND' (or 'robolanes COMMAND --help') for a command's options; "
+					+ "'robolanes run examples/service-robot/grasp.lanes --target python' shows the whole pipeline." })
+	static final class Robolanes implements Callable<Integer> {
+
+		private final Console console;
+
+		@Spec
+		private CommandSpec spec;
+
+		Robolanes(Console console) {
+			this.console = console;
+		}
+
+		/** No command given: the usage goes where errors go, and the exit says it was a usage problem. */
+		@Override
+		public Integer call() {
+			spec.commandLine().usage(console.err());
+			return USAGE;
+		}
+	}
+
+	/** Makes each command with the console it prints to. */
+	private record ConsoleFactory(Console console) implements IFactory {
+		@Override
+		public <K> K create(Class<K> type) throws Exception {
+			try {
+				return type.getDeclaredConstructor(Console.class).newInstance(console);
+			} catch (NoSuchMethodException noConsole) {
+				return CommandLine.defaultFactory().create(type);
 			}
-			return INTERNAL;
 		}
 	}
 }

@@ -50,7 +50,7 @@ final class ModelSet {
 		try {
 			return resourceSet.getResource(uri, true);
 		} catch (StackOverflowError tooDeep) {
-			throw tooComplex(file);
+			throw tooComplex(file, tooDeep);
 		} catch (WrappedException unreadable) {
 			Throwable cause = unreadable.getCause() == null ? unreadable : unreadable.getCause();
 			throw new UsageException(file + ": cannot be read (" + cause.getMessage() + ").");
@@ -58,11 +58,11 @@ final class ModelSet {
 	}
 
 	/**
-	 * The languages' input limits keep recursion shallow; should some shape still overflow the stack,
-	 * the user gets a sentence, not a crash.
+	 * The languages' input limits keep recursion shallow: a shape that still overflows the stack is a
+	 * hole in those limits, so an internal failure that names the file, not a usage problem.
 	 */
-	private static UsageException tooComplex(Path file) {
-		return new UsageException(file + ": too deeply nested to check; nest its values and chains less deeply.");
+	private static InternalFailure tooComplex(Path file, StackOverflowError overflow) {
+		return new InternalFailure(file + ": the stack overflowed while reading or checking it (a shape the languages' nesting limits let through)", overflow);
 	}
 
 	Resource resource(Path file) {
@@ -79,7 +79,7 @@ final class ModelSet {
 				try {
 					issues = languages.getResourceValidator().validate(resource, CheckMode.ALL, CancelIndicator.NullImpl);
 				} catch (StackOverflowError tooDeep) {
-					throw tooComplex(file);
+					throw tooComplex(file, tooDeep);
 				}
 				issues.forEach(issue -> diagnostics.add(Diagnostic.of(file.toString(), issue)));
 			});

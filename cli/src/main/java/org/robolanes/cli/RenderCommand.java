@@ -1,42 +1,73 @@
 package org.robolanes.cli;
 
 import java.io.IOException;
-import java.io.PrintStream;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.Callable;
 
 import org.eclipse.emf.ecore.resource.Resource;
 import org.eclipse.xtext.resource.XtextResource;
 import org.robolanes.Sequence;
-import org.robolanes.studio.files.AtomicFile;
 import org.robolanes.render.LaneSvg;
+import org.robolanes.studio.files.AtomicFile;
 
-/** {@code robolanes render FILE.lanes -o OUT.svg}: the lane picture of a sequence, with the editor's layout. */
-final class RenderCommand {
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
-	private final PrintStream out;
+/**
+ * {@code robolanes render FILE.lanes|DIR -o OUT.svg|DIR}: the lane picture of a sequence, with the
+ * editor's layout; for a folder, one picture per sequence under it.
+ */
+@Command(name = "render", sortOptions = false, description = "Draw the sequence's lanes as an SVG picture, with the lane editor's layout.")
+final class RenderCommand implements Callable<Integer> {
 
-	RenderCommand(PrintStream out) {
-		this.out = out;
+	@Parameters(paramLabel = "FILE.lanes|DIR", description = "the sequence to draw, or a folder: a picture of every sequence under it")
+	private String path;
+
+	@Option(names = { "-o", "--output" }, required = true, paramLabel = "OUT.svg|DIR", description = { "the picture to write",
+			"(for a folder of sequences, the folder to write them to, as NAME.svg below it)" })
+	private Path output;
+
+	@Mixin
+	private HelpOption help;
+
+	private final Console console;
+
+	RenderCommand(Console console) {
+		this.console = console;
 	}
 
-	int run(List<String> arguments) {
-		Arguments options = Arguments.parse(arguments, List.of("-o", "--output"), List.of());
-		if (options.positional().size() != 1) {
-			throw new UsageException("Name exactly one .lanes file to draw.");
+	@Override
+	public Integer call() {
+		List<Path> files = ValidSequence.files(path, "lane pictures are drawn from sequences (.lanes files)");
+		if (!Files.isDirectory(Path.of(path))) {
+			if (Files.isDirectory(output)) {
+				throw new UsageException(output + " is a folder; name the .svg file to write.");
+			}
+			render(files.get(0), output);
+			return Main.OK;
 		}
-		String output = options.value("-o").orElseGet(() -> options.required("--output", "Name the picture to write with -o OUT.svg."));
-		Path file = ModelFiles.collect(options.positional()).get(0);
-		if (!"lanes".equals(ModelFiles.extensionOf(file))) {
-			throw new UsageException(file + ": lane pictures are drawn from sequences (.lanes files).");
+		if (Files.exists(output) && !Files.isDirectory(output)) {
+			throw new UsageException(output + " is not a folder; for a folder of sequences, -o names the folder the pictures go to.");
 		}
-		Path target = Path.of(output);
-		if (Files.isDirectory(target)) {
-			throw new UsageException(target + " is a folder; name the .svg file to write.");
+		for (Path file : files) {
+			Path picture = Path.of(ValidSequence.placeIn(output, Path.of(path), file) + ".svg");
+			try {
+				Files.createDirectories(picture.getParent());
+			} catch (IOException e) {
+				throw new UsageException("Cannot write " + picture + ": " + e.getMessage());
+			}
+			render(file, picture);
 		}
+		return Main.OK;
+	}
+
+	private void render(Path file, Path target) {
 		Resource resource = ModelSet.load(List.of(file)).resource(file);
 		// A picture of half-parsed text would mislead; other errors are drawn (that is what reviews are for).
 		boolean syntaxErrors = resource instanceof XtextResource text && text.getParseResult() != null && text.getParseResult().hasSyntaxErrors();
@@ -52,7 +83,6 @@ final class RenderCommand {
 		} catch (IOException e) {
 			throw new UsageException("Cannot write " + target + ": " + e.getMessage());
 		}
-		out.println("Wrote the lane picture of " + sequence.getName() + " to " + target + ".");
-		return Main.OK;
+		console.out().println("Wrote the lane picture of " + sequence.getName() + " to " + target + ".");
 	}
 }

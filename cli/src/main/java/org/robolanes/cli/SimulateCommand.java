@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.Callable;
 import java.util.stream.Collectors;
 
 import org.robolanes.Action;
@@ -17,44 +18,69 @@ import org.robolanes.analysis.timing.TimingAnalysis;
 import org.robolanes.studio.files.AtomicFile;
 import org.robolanes.render.GanttChart;
 
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
 /**
  * {@code robolanes simulate FILE.lanes [--runs N] [--seed S] [--iterations K] [--gantt OUT.svg|OUT.html] [--format text|json]}:
  * how long the sequence takes before it runs (see {@link TimingAnalysis}).
  */
-final class SimulateCommand {
+@Command(name = "simulate", sortOptions = false, description = { "Work out how long the sequence takes, before it runs.",
+		"Prints the schedule, the critical path, each action's slack, the bounds, and with --runs a Monte Carlo distribution of the makespan." })
+final class SimulateCommand implements Callable<Integer> {
 
-	private final PrintStream out;
-	private final PrintStream err;
+	@Parameters(paramLabel = "FILE.lanes", description = "the sequence to simulate")
+	private String path;
 
-	SimulateCommand(PrintStream out, PrintStream err) {
-		this.out = out;
-		this.err = err;
+	@Option(names = "--runs", paramLabel = "N", description = "Monte Carlo runs, each drawing every duration from its range (0 to 1000000; default 0)")
+	private int runs;
+
+	@Option(names = "--seed", paramLabel = "S", description = "the seed of the Monte Carlo draws (default 1)")
+	private int seed = 1;
+
+	@Option(names = "--iterations", paramLabel = "K", description = "how many iterations of a repeated sequence (1 to 1000000; default: as it repeats, once if for ever)")
+	private Integer iterations;
+
+	@Option(names = "--gantt", paramLabel = "OUT.svg|OUT.html", description = "also draw the schedule as a Gantt chart (.html: with hover details)")
+	private Path gantt;
+
+	@Option(names = "--format", paramLabel = "text|json", description = "text (the default) or JSON")
+	private OutputFormat format = OutputFormat.text;
+
+	@Mixin
+	private HelpOption help;
+
+	private final Console console;
+
+	SimulateCommand(Console console) {
+		this.console = console;
 	}
 
-	int run(List<String> arguments) {
-		Arguments options = Arguments.parse(arguments, List.of("--runs", "--seed", "--iterations", "--gantt", "--format"), List.of());
-		Path file = ValidSequence.file(options.positional(), "simulate", "only sequences (.lanes files) run; robot classes describe what they may do");
-		int runs = number(options.value("--runs").orElse("0"), "--runs", 0, 1_000_000);
-		long seed = options.value("--seed").map(text -> (long) number(text, "--seed", Integer.MIN_VALUE, Integer.MAX_VALUE)).orElse(1L);
-		String format = options.value("--format").orElse("text");
-		if (!List.of("text", "json").contains(format)) {
-			throw new UsageException("--format is text or json.");
+	@Override
+	public Integer call() {
+		Path file = ValidSequence.file(path, "simulate", "only sequences (.lanes files) run; robot classes describe what they may do");
+		WholeNumbers.check("--runs", runs, 0, 1_000_000);
+		if (iterations != null) {
+			WholeNumbers.check("--iterations", iterations, 1, 1_000_000);
 		}
-		Path gantt = options.value("--gantt").map(Path::of).orElse(null);
 		if (gantt != null && !gantt.toString().endsWith(".svg") && !gantt.toString().endsWith(".html")) {
 			throw new UsageException("--gantt names an .svg or an .html file.");
 		}
-		Sequence sequence = ValidSequence.load(file, "not simulating", out, err);
+		PrintStream out = console.out();
+		Sequence sequence = ValidSequence.load(file, "not simulating", out, console.err());
 		if (sequence == null) {
 			return Main.MODEL_ERRORS;
 		}
-		Iterations iterations = Iterations.of(sequence.getRepeat(), options.value("--iterations").map(text -> number(text, "--iterations", 1, 1_000_000)));
-		TimingAnalysis.Result result = TimingAnalysis.analyse(sequence, iterations.count(), runs, seed);
-		out.print("json".equals(format) ? TimingJson.toJson(sequence, result, iterations.note()) + "\n" : text(sequence, result, iterations.note()));
+		boolean json = format == OutputFormat.json;
+		Iterations simulated = Iterations.of(sequence.getRepeat(), java.util.Optional.ofNullable(iterations));
+		TimingAnalysis.Result result = TimingAnalysis.analyse(sequence, simulated.count(), runs, seed);
+		out.print(json ? TimingJson.toJson(sequence, result, simulated.note()) + "\n" : text(sequence, result, simulated.note()));
 		if (gantt != null) {
-			String title = sequence.getName() + ": " + GanttChart.seconds(result.makespan()) + (iterations.count() > 1 ? ", " + iterations.count() + " iterations" : "");
+			String title = sequence.getName() + ": " + GanttChart.seconds(result.makespan()) + (simulated.count() > 1 ? ", " + simulated.count() + " iterations" : "");
 			write(gantt, gantt.toString().endsWith(".html") ? GanttChart.html(result, title) : GanttChart.svg(result, title));
-			("json".equals(format) ? err : out).println("Wrote the Gantt chart to " + gantt + ".");
+			(json ? console.err() : out).println("Wrote the Gantt chart to " + gantt + ".");
 		}
 		return Main.OK;
 	}
@@ -131,18 +157,6 @@ final class SimulateCommand {
 	private static String names(List<Action> actions) {
 		return actions.size() <= 12 ? actions.stream().map(Action::getName).collect(Collectors.joining(", "))
 				: actions.stream().limit(12).map(Action::getName).collect(Collectors.joining(", ")) + " and " + (actions.size() - 12) + " more";
-	}
-
-	private static int number(String text, String option, int minimum, int maximum) {
-		try {
-			int value = Integer.parseInt(text);
-			if (value < minimum || value > maximum) {
-				throw new NumberFormatException();
-			}
-			return value;
-		} catch (NumberFormatException notANumber) {
-			throw new UsageException(option + " needs a whole number from " + minimum + " to " + maximum + ".");
-		}
 	}
 
 	private static void write(Path file, String content) {

@@ -4,33 +4,48 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
+import java.util.concurrent.Callable;
 
 import org.robolanes.studio.launch.StudioServer;
 import org.robolanes.studio.launch.StudioWorkspace;
 
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
 /** {@code robolanes studio [--port N] PATH}: the lane editor for a sequence file or a folder of them. */
-final class StudioCommand {
+@Command(name = "studio", description = { "Open the lane editor in your browser.", "A server on 127.0.0.1 prints the URL to open; edits are saved to the .lanes files." })
+final class StudioCommand implements Callable<Integer> {
 
-	private final PrintStream out;
+	@Parameters(paramLabel = "FILE.lanes|DIR", description = "a sequence, or a folder of them")
+	private String folderOrFile;
 
-	StudioCommand(PrintStream out) {
-		this.out = out;
+	@Option(names = "--port", paramLabel = "N", description = "the port to listen on (default 0: any free port)")
+	private int port;
+
+	@Mixin
+	private HelpOption help;
+
+	private final Console console;
+
+	StudioCommand(Console console) {
+		this.console = console;
 	}
 
-	int run(List<String> arguments) {
-		Arguments options = Arguments.parse(arguments, List.of("--port"), List.of());
-		if (options.positional().size() != 1) {
-			throw new UsageException("Name one .lanes file, or a folder of them, to open in the studio.");
-		}
-		Path path = Path.of(options.positional().get(0));
+	@Override
+	public Integer call() {
+		PrintStream out = console.out();
+		Path path = Path.of(folderOrFile);
 		if (!Files.exists(path)) {
 			throw new UsageException(path + ": no such file or folder.");
 		}
 		if (Files.isRegularFile(path) && !"lanes".equals(ModelFiles.extensionOf(path))) {
 			throw new UsageException(path + ": the studio opens sequences (.lanes files) or folders of them.");
 		}
-		int port = parsePort(options.value("--port").orElse("0"));
+		if (port < 0 || port > 65535) {
+			throw new UsageException("--port needs a port number from 0 (any free port) to 65535.");
+		}
 		try {
 			StudioServer server = new StudioServer(new StudioWorkspace(path));
 			String url = server.start(port);
@@ -47,18 +62,6 @@ final class StudioCommand {
 			return Main.OK;
 		} catch (Exception failedToStart) {
 			throw new UsageException("The studio could not start on port " + port + ": " + failedToStart.getMessage());
-		}
-	}
-
-	private static int parsePort(String text) {
-		try {
-			int port = Integer.parseInt(text);
-			if (port < 0 || port > 65535) {
-				throw new NumberFormatException();
-			}
-			return port;
-		} catch (NumberFormatException notAPort) {
-			throw new UsageException("--port needs a port number from 0 (any free port) to 65535.");
 		}
 	}
 }

@@ -1,38 +1,47 @@
 package org.robolanes.cli;
 
-import java.io.PrintStream;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.Callable;
 
 import org.robolanes.generator.GenerationException;
 import org.robolanes.generator.Target;
 import org.robolanes.generator.Targets;
 
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
 /** {@code robolanes targets [--target-path DIR]...}: the built-in targets and those found in the target path. */
-final class TargetsCommand {
+@Command(name = "targets", description = { "List the targets code can be generated for.", "The built-in ones and those in the target path, with what each generates and how it is checked." })
+final class TargetsCommand implements Callable<Integer> {
 
-	private final PrintStream out;
+	@Option(names = "--target-path", paramLabel = "DIR", description = "a folder of targets of your own (repeatable; also $ROBOLANES_TARGET_PATH, folders separated by ':')")
+	private List<Path> targetPath = new ArrayList<>();
 
-	TargetsCommand(PrintStream out) {
-		this.out = out;
+	@Mixin
+	private HelpOption help;
+
+	private final Console console;
+
+	TargetsCommand(Console console) {
+		this.console = console;
 	}
 
-	int run(List<String> arguments) {
-		Arguments options = Arguments.parse(arguments, List.of("--target-path"), List.of());
-		if (!options.positional().isEmpty()) {
-			throw new UsageException("targets takes no file names; it lists the targets (use --target-path DIR to add folders).");
-		}
+	@Override
+	public Integer call() {
 		List<Target> targets = new ArrayList<>();
 		try {
-			targets.addAll(Targets.under(GenerateCommand.TargetPath.of(options.values("--target-path"))));
+			targets.addAll(Targets.under(GenerateCommand.TargetPath.of(targetPath)));
 		} catch (GenerationException e) {
 			throw new UsageException(e.getMessage());
 		}
 		targets.addAll(Targets.builtIn());
 		for (Target target : targets) {
-			out.println(target.name() + "  (" + target.origin() + ")");
-			out.println("    " + target.description());
-			out.println("    files: " + String.join(", ", target.extensions().stream().map(e -> "." + e).toList())
+			console.out().println(target.name() + "  (" + target.origin() + ")");
+			console.out().println("    " + target.description());
+			console.out().println("    files: " + String.join(", ", target.extensions().stream().map(e -> "." + e).toList())
 					+ (target.check().isEmpty() ? "" : "; checked with: " + target.check()));
 		}
 		return Main.OK;

@@ -5,6 +5,7 @@ import java.io.InputStream;
 import java.io.PrintStream;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Optional;
 
 import org.robolanes.generator.CodeGenerator;
 import org.robolanes.generator.Target;
@@ -19,13 +20,17 @@ final class ToolchainCheck {
 	private ToolchainCheck() {
 	}
 
-	static int run(Target target, CodeGenerator.Result result, PrintStream out, PrintStream err) {
+	static ExitCode run(Target target, CodeGenerator.Result result, PrintStream out, PrintStream err) {
 		String command = target.checkFor(result.sequenceName());
 		if (command.isEmpty()) {
 			err.println("robolanes: target " + target.name() + " names no check command in its target.properties.");
-			return Main.USAGE;
+			return ExitCode.USAGE;
 		}
 		List<String> words = Arrays.stream(command.split(" +")).filter(w -> !w.isEmpty()).toList();
+		Optional<String> missing = Toolchain.firstMissing(Toolchain.forCheck(target, words));
+		if (missing.isPresent()) {
+			return notInstalled(missing.get(), result, err);
+		}
 		out.println("Checking: " + command + "   (in " + result.folder() + ")");
 		try {
 			Process process = new ProcessBuilder(words).directory(result.folder().toFile()).redirectErrorStream(true).start();
@@ -35,17 +40,22 @@ final class ToolchainCheck {
 			int exit = process.waitFor();
 			if (exit != 0) {
 				err.println("robolanes: the toolchain rejected the generated code (" + words.get(0) + " exited with " + exit + ").");
-				return Main.MODEL_ERRORS;
+				return ExitCode.MODEL_ERRORS;
 			}
 			out.println("The toolchain accepts the generated code.");
-			return Main.OK;
-		} catch (IOException notInstalled) {
-			err.println("robolanes: cannot run '" + words.get(0) + "': is it installed? (" + notInstalled.getMessage() + ")");
-			return Main.USAGE;
+			return ExitCode.OK;
+		} catch (IOException cannotStart) {
+			return notInstalled(words.get(0), result, err);
 		} catch (InterruptedException interrupted) {
 			Thread.currentThread().interrupt();
 			err.println("robolanes: the check was interrupted.");
-			return Main.USAGE;
+			return ExitCode.USAGE;
 		}
+	}
+
+	private static ExitCode notInstalled(String program, CodeGenerator.Result result, PrintStream err) {
+		err.println("robolanes: the files were written to " + result.folder() + ", but they cannot be checked: " + program + " is not installed ("
+				+ Toolchain.howToInstall(program) + ").");
+		return ExitCode.TOOLCHAIN_MISSING;
 	}
 }

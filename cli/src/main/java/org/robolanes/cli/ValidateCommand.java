@@ -1,47 +1,43 @@
 package org.robolanes.cli;
 
-import java.io.PrintStream;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /** {@code robolanes validate FILE|DIR... [--format text|json]} */
-final class ValidateCommand {
+@Command(name = "validate", sortOptions = false, description = { "Check robot classes (.robotclass) and sequences (.lanes).",
+		"Prints one line per diagnostic, path:line:column: error|warning|info: message [code], sorted by file and position, then a summary." })
+final class ValidateCommand implements Callable<Integer> {
 
-	private final PrintStream out;
+	@Parameters(arity = "1..*", paramLabel = "FILE|DIR", description = "at least one .robotclass or .lanes file, or a folder holding them (every one under it)")
+	private List<String> paths;
 
-	ValidateCommand(PrintStream out) {
-		this.out = out;
+	@Option(names = "--format", paramLabel = "text|json", description = "text (the default), or a JSON array of {file, line, column, endLine, endColumn, severity, code, message}")
+	private OutputFormat format = OutputFormat.text;
+
+	@Mixin
+	private HelpOption help;
+
+	private final Console console;
+
+	ValidateCommand(Console console) {
+		this.console = console;
 	}
 
-	int run(List<String> arguments) {
-		List<String> paths = new ArrayList<>();
-		String format = "text";
-		for (int i = 0; i < arguments.size(); i++) {
-			String argument = arguments.get(i);
-			if (argument.equals("--format")) {
-				if (i + 1 >= arguments.size()) {
-					throw new UsageException("--format needs a value: text or json.");
-				}
-				format = arguments.get(++i);
-			} else if (argument.startsWith("--format=")) {
-				format = argument.substring("--format=".length());
-			} else if (argument.startsWith("-") && argument.length() > 1) {
-				throw new UsageException("Unknown option '" + argument + "' for validate. Options: --format text|json.");
-			} else {
-				paths.add(argument);
-			}
-		}
-		if (!format.equals("text") && !format.equals("json")) {
-			throw new UsageException("Unknown format '" + format + "'; use text or json.");
-		}
+	@Override
+	public Integer call() {
 		List<Path> files = ModelFiles.collect(paths);
 		List<Diagnostic> diagnostics = ModelSet.load(files).validate();
-		if (format.equals("json")) {
-			out.println(DiagnosticsJson.toJson(diagnostics));
+		if (format == OutputFormat.json) {
+			console.out().println(DiagnosticsJson.toJson(diagnostics));
 		} else {
-			diagnostics.forEach(diagnostic -> out.println(diagnostic.toLine()));
-			out.println(summary(diagnostics, files.size()));
+			diagnostics.forEach(diagnostic -> console.out().println(diagnostic.toLine()));
+			console.out().println(summary(diagnostics, files.size()));
 		}
 		return diagnostics.stream().anyMatch(Diagnostic::isError) ? Main.MODEL_ERRORS : Main.OK;
 	}
@@ -57,7 +53,7 @@ final class ValidateCommand {
 		return counted(errors, "error") + ", " + counted(warnings, "warning") + ", " + counted(infos, "info") + " in " + files + ".";
 	}
 
-	private static String counted(long count, String noun) {
+	static String counted(long count, String noun) {
 		return count + " " + noun + (count == 1 ? "" : "s");
 	}
 }

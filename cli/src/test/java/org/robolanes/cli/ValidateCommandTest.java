@@ -101,7 +101,7 @@ class ValidateCommandTest {
 		assertUsageProblem(CommandLine.run("validate", "examples/nothing-here.lanes"), "examples/nothing-here.lanes: no such file or folder.");
 		assertUsageProblem(CommandLine.run("validate", "pom.xml"), "pom.xml: not a RoboLanes file; expected a .robotclass or .lanes file.");
 		assertUsageProblem(CommandLine.run("validate", "--strict", "examples/vacuum"), "Unknown option '--strict'");
-		assertUsageProblem(CommandLine.run("validate", "--format", "xml", "examples/vacuum"), "Unknown format 'xml'");
+		assertUsageProblem(CommandLine.run("validate", "--format", "xml", "examples/vacuum"), "--format is text or json, not 'xml'.");
 		assertUsageProblem(CommandLine.run("frobnicate"), "Unknown command 'frobnicate'");
 		assertUsageProblem(CommandLine.run("validate", "releng"), "releng: this folder holds no RoboLanes files");
 	}

@@ -4,13 +4,13 @@ import java.util.Collection;
 import java.util.Locale;
 
 /** Finds the name a user probably meant: the closest by edit distance, if close enough. */
-final class NameDistance {
+public final class NameDistance {
 
 	private NameDistance() {
 	}
 
 	/** The candidate nearest to {@code typed}, or {@code null} if none is within a third of its length (at least 1, at most 3 edits). */
-	static String closest(String typed, Collection<String> candidates) {
+	public static String closest(String typed, Collection<String> candidates) {
 		if (typed == null || typed.isEmpty()) {
 			return null;
 		}
