@@ -96,6 +96,20 @@
         </configuration>
       </plugin>
       <plugin>
+        <!-- The *IT tests run the shaded jar as a user does (./robolanes, another user, another PATH): after package. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <version>3.5.3</version>
+        <configuration>
+          <workingDirectory>${maven.multiModuleProjectDirectory}</workingDirectory>
+        </configuration>
+        <executions>
+          <execution>
+            <goals><goal>integration-test</goal><goal>verify</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <!-- The fuzz test's seeds are the shipped examples, flat in the folder Jazzer reads its inputs from. -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-resources-plugin</artifactId>

@@ -39,8 +39,8 @@ public final class Main {
 		CommandLine commandLine = commandLine(console);
 		try {
 			return commandLine.execute(args);
-		} catch (StackOverflowError | LinkageError bug) {
-			// picocli passes on what is not an Exception.
+		} catch (Error bug) {
+			// picocli passes on what is not an Exception: a stack overflow, a class that does not link, ...
 			return internalError(bug);
 		} finally {
 			console.out().flush();
@@ -77,12 +77,23 @@ public final class Main {
 	/** One line, and the stack trace only when asked for: a bug report needs it, a user does not. */
 	private static int internalError(Console console, Throwable bug) {
 		String what = bug instanceof InternalFailure failure ? failure.getMessage()
-				: bug instanceof StackOverflowError ? "the stack overflowed (java.lang.StackOverflowError)" : bug.toString();
+				: causedBy(bug, StackOverflowError.class) ? "the stack overflowed (java.lang.StackOverflowError)"
+						: causedBy(bug, OutOfMemoryError.class) ? "the Java heap ran out (java.lang.OutOfMemoryError; give it more with ROBOLANES_JAVA_OPTS=-Xmx4g)"
+								: bug.toString();
 		console.err().println("robolanes: internal error: " + what + ". Please report it, with the input that caused it (run with ROBOLANES_DEBUG=1 for details).");
 		if (System.getenv("ROBOLANES_DEBUG") != null) {
 			bug.printStackTrace(console.err());
 		}
 		return INTERNAL;
+	}
+
+	private static boolean causedBy(Throwable failure, Class<? extends Error> kind) {
+		for (Throwable cause = failure; cause != null; cause = cause.getCause() == cause ? null : cause.getCause()) {
+			if (kind.isInstance(cause)) {
+				return true;
+			}
+		}
+		return false;
 	}
 
 	/** The root command: the list of commands, the version, and the usage when no command is given. */

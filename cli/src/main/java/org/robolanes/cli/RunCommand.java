@@ -144,7 +144,8 @@ final class RunCommand implements Callable<Integer> {
 		int declared = new TemplateHelpers().iterations(sequence);
 		int runs = iterations == null || declared == 1 ? declared : declared < 0 ? iterations : Math.min(iterations, declared);
 		List<String> command = command(name, runs);
-		out.println("Running " + name + " (" + describe(runs) + "): " + String.join(" ", command) + (output == null ? "" : "   (in " + folder + ")"));
+		out.println("Running " + name + " (" + describe(runs) + "): " + String.join(" ", command));
+		out.println("  in " + folder + (output == null ? " (a temporary folder, removed afterwards)" : ""));
 		if (iterations != null && declared == 1) {
 			out.println("The sequence runs once; --iterations is ignored.");
 		}

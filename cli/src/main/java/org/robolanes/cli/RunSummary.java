@@ -46,7 +46,7 @@ final class RunSummary {
 	}
 
 	/** The pairs of actions of different lanes that overlapped, with for how long (over all iterations). */
-	private static List<String> overlaps(List<Interval> intervals, boolean several) {
+	static List<String> overlaps(List<Interval> intervals, boolean several) {
 		record Pair(Interval first, Interval second) {
 		}
 		List<Interval> byStart = intervals.stream().sorted(Comparator.comparingInt(Interval::startLine)).toList();

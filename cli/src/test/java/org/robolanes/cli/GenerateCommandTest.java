@@ -3,12 +3,10 @@ package org.robolanes.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.attribute.PosixFilePermissions;
 import java.util.List;
 import java.util.stream.Stream;
 
@@ -210,12 +208,7 @@ class GenerateCommandTest {
 				"Cannot write to /proc/robolanes-out: the folder cannot be created there; choose an output folder you can write to.");
 		assertUsage(CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "python", "-o", "/dev/null/out"),
 				"Cannot write to /dev/null/out: not a directory; choose an output folder you can write to.");
-		// The permission check itself cannot be seen as root, who may write anywhere.
-		assumeFalse("root".equals(System.getProperty("user.name")));
-		Path readOnly = Files.createDirectories(out.resolve("read-only"));
-		Files.setPosixFilePermissions(readOnly, PosixFilePermissions.fromString("r-xr-xr-x"));
-		assertUsage(CommandLine.run("generate", "examples/vacuum/empty-bin.lanes", "--target", "python", "-o", readOnly.toString()),
-				"Cannot write to " + readOnly + ": permission denied; choose an output folder you can write to.");
+		// A folder without write permission: UnprivilegedUserIT (root may write anywhere).
 	}
 
 	private void assertTemplateError(String target, String expected) {

@@ -3,12 +3,10 @@ package org.robolanes.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.attribute.PosixFilePermissions;
 import java.util.List;
 import java.util.stream.Stream;
 
@@ -104,14 +102,6 @@ class ValidateCommandTest {
 		assertUsageProblem(CommandLine.run("validate", "--format", "xml", "examples/vacuum"), "--format is text or json, not 'xml'.");
 		assertUsageProblem(CommandLine.run("frobnicate"), "Unknown command 'frobnicate'");
 		assertUsageProblem(CommandLine.run("validate", "releng"), "releng: this folder holds no RoboLanes files");
-	}
-
-	@Test
-	void anUnreadableFileIsAUsageProblem(@TempDir Path folder) throws IOException {
-		assumeFalse("root".equals(System.getProperty("user.name")), "root can read any file");
-		Path file = Files.writeString(folder.resolve("secret.lanes"), "sequence S for X {}");
-		Files.setPosixFilePermissions(file, PosixFilePermissions.fromString("---------"));
-		assertUsageProblem(CommandLine.run("validate", file.toString()), "cannot be read");
 	}
 
 	@Test
