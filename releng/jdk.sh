@@ -4,7 +4,7 @@
 # Tries $JAVA_HOME, the JDKs under /usr/lib/jvm (newest first), then the java on PATH.
 
 # A JDK's version (e.g. 25.0.3), from its release file when it has one: asking the JVM would start
-# one (about 70 ms) on every command.
+# one, several times on every command.
 robolanes_jdk_version() {
     local version=""
     [ -f "$1/release" ] && version="$(sed -n 's/^JAVA_VERSION="\([^"]*\)"$/\1/p' "$1/release")"
@@ -49,9 +49,9 @@ export ROBOLANES_JAVA_OPTS="${ROBOLANES_JAVA_OPTS:-}"
 
 # robolanes_command_options COMMAND sets robolanes_command_opts, the JVM options of one robolanes
 # command. The studio compiles with C1 only: its work comes in bursts while someone waits for it,
-# and on two cores C2's compilations took the CPU the browser needed for the first diagram (1,000
-# actions: 1.4-1.65 s instead of 1.75-2.05 s to first paint, edits as fast). Batch commands keep C2:
-# without it generating 10k actions takes half as long again. ROBOLANES_JAVA_OPTS comes after these.
+# and on two cores C2's compilations took the CPU the browser needed for the first diagram, without
+# making edits faster. Batch commands keep C2, which makes long generations faster (the figures are
+# in docs/benchmarks.md). ROBOLANES_JAVA_OPTS comes after these.
 robolanes_command_options() {
     case "${1:-}" in
         studio) robolanes_command_opts="-XX:TieredStopAtLevel=1" ;;

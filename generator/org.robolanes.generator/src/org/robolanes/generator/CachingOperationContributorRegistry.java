@@ -19,9 +19,10 @@ import org.eclipse.epsilon.eol.execute.operations.contributors.OperationContribu
  * Epsilon's operation contributors, with their answers remembered. Epsilon 2.8 resolves every
  * operation call on a value ({@code collect}, {@code concat}, a Java method of a model object, an
  * EOL operation defined on a type) by asking each contributor, and the reflective ones list the
- * class's methods again on every call: half of the time of generating a 10k-action sequence. The
- * answer depends on the target's class, whether a model owns it, the operation's name and the
- * arguments' classes, so it is remembered under those and replayed as Epsilon would build it.
+ * class's methods again on every call, which made that lookup the largest cost of generating large
+ * sequences (docs/benchmarks.md). The answer depends on the target's class, whether a model owns
+ * it, the operation's name and the arguments' classes, so it is remembered under those and replayed
+ * as Epsilon would build it.
  */
 final class CachingOperationContributorRegistry extends OperationContributorRegistry {
 
