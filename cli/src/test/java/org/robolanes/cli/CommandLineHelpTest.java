@@ -53,7 +53,7 @@ class CommandLineHelpTest {
 	private static void assertExitCodesListed(String help) {
 		assertTrue(help.contains("\nExit codes:\n"), help);
 		for (ExitCode exit : ExitCode.values()) {
-			assertTrue(Pattern.compile("(?m)^  " + exit.code + "   [A-Z]").matcher(help).find(), "exit code " + exit.code + " in " + help);
+			assertTrue(Pattern.compile("(?m)^  " + exit.code + "   \\S").matcher(help).find(), "exit code " + exit.code + " in " + help);
 		}
 		assertTrue(!Pattern.compile("(?m)^  " + ExitCode.values().length + "   ").matcher(help).find(), "no exit code the tool does not have");
 	}

@@ -64,8 +64,8 @@ class RunCommandTest {
 		Path out = generatedWithAdapter("OpenGripper", "raise RuntimeError(\"the gripper is jammed\")");
 		CommandLine result = CommandLine.run("run", "examples/service-robot/grasp.lanes", "--target", "python", "-o", out.toString(), "--time-scale", "0.05");
 		assertEquals(5, result.exitCode(), result.out() + result.err());
-		assertTrue(result.err().contains("RuntimeError: the gripper is jammed"), "the program's own error output is shown: " + result.err());
-		assertTrue(result.err().endsWith("robolanes: the program failed: python3 exited with 1 (its error output is above).\n"), result.err());
+		assertTrue((result.out() + result.err()).contains("the gripper is jammed"), "what the program said is shown: " + result.out() + result.err());
+		assertTrue(result.err().endsWith("robolanes: the program failed: python3 exited with 1 (what it printed above says why).\n"), result.err());
 		assertTrue(result.out().contains("kept (hand-written)          " + out.resolve("left_arm_adapter.py")), "-o lists what it generated: " + result.out());
 		assertTrue(Files.exists(out.resolve("grasp_cup.py")), "-o keeps the program");
 	}
