@@ -3,11 +3,9 @@ package org.robolanes.cli;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.Callable;
 
 import org.robolanes.Sequence;
 import org.robolanes.generator.CodeGenerator;
@@ -29,7 +27,7 @@ import picocli.CommandLine.Parameters;
  */
 @Command(name = "generate", sortOptions = false, description = { "Validate the sequence, then generate code for it.",
 		"Runs a target's templates; nothing is written unless all of it could be generated, and hand-written adapters are kept." })
-final class GenerateCommand implements Callable<Integer> {
+final class GenerateCommand extends ConsoleCommand {
 
 	@Parameters(paramLabel = "FILE.lanes|DIR", description = "the sequence (a .lanes file), or a folder: every sequence under it, each into its own folder"
 			+ " below -o (named after the file)")
@@ -51,22 +49,17 @@ final class GenerateCommand implements Callable<Integer> {
 	@Option(names = "--trust-templates", description = "run the templates of a target that is not built in: templates can do anything a program can")
 	private boolean trustTemplates;
 
-	@Option(names = "--target-path", paramLabel = "DIR", description = "a folder of targets of your own (repeatable; also $ROBOLANES_TARGET_PATH, folders separated by ':')")
-	private List<Path> targetPath = new ArrayList<>();
-
 	@Mixin
-	private HelpOption help;
-
-	private final Console console;
+	private TargetPathOption targetPath;
 
 	GenerateCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override
 	public Integer call() {
 		List<Path> files = ValidSequence.files(path, "code is generated from a sequence (.lanes file), not from a robot class");
-		Target target = target(targetName, targetPath, trustTemplates);
+		Target target = target(targetName, targetPath.folders(), trustTemplates);
 		Map<Path, Sequence> sequences = new LinkedHashMap<>();
 		for (Path file : files) {
 			Sequence sequence = ValidSequence.load(file, "not generating", console.out(), console.err());
@@ -100,7 +93,7 @@ final class GenerateCommand implements Callable<Integer> {
 	static Target target(String name, List<Path> targetPath, boolean trusted) {
 		Target target;
 		try {
-			target = Targets.find(name, TargetPath.of(targetPath));
+			target = Targets.find(name, targetPath);
 		} catch (GenerationException unknown) {
 			throw new UsageException(unknown.getMessage());
 		}
@@ -134,21 +127,5 @@ final class GenerateCommand implements Callable<Integer> {
 		out.println((result.dryRun() ? "Dry run: would generate " : "Generated ") + result.files().size() + (result.files().size() == 1 ? " file" : " files") + " for target "
 				+ target.name() + " in " + result.folder() + "." + (target.check().isEmpty() || result.dryRun() ? ""
 						: " Check them with: cd " + result.folder() + " && " + target.checkFor(result.sequenceName())));
-	}
-
-	/** The target path: --target-path folders, then those of ROBOLANES_TARGET_PATH (separated by ':'). */
-	static final class TargetPath {
-		static List<Path> of(List<Path> options) {
-			List<Path> path = new ArrayList<>(options);
-			String environment = System.getenv("ROBOLANES_TARGET_PATH");
-			if (environment != null) {
-				for (String entry : environment.split(":")) {
-					if (!entry.isBlank()) {
-						path.add(Path.of(entry));
-					}
-				}
-			}
-			return path;
-		}
 	}
 }

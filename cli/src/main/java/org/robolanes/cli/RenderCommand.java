@@ -6,7 +6,6 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.concurrent.Callable;
 
 import org.eclipse.emf.ecore.resource.Resource;
 import org.eclipse.xtext.resource.XtextResource;
@@ -15,7 +14,6 @@ import org.robolanes.render.LaneSvg;
 import org.robolanes.studio.files.AtomicFile;
 
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -24,7 +22,7 @@ import picocli.CommandLine.Parameters;
  * editor's layout; for a folder, one picture per sequence under it.
  */
 @Command(name = "render", sortOptions = false, description = "Draw the sequence's lanes as an SVG picture, with the lane editor's layout.")
-final class RenderCommand implements Callable<Integer> {
+final class RenderCommand extends ConsoleCommand {
 
 	@Parameters(paramLabel = "FILE.lanes|DIR", description = "the sequence to draw, or a folder: a picture of every sequence under it")
 	private String path;
@@ -33,13 +31,8 @@ final class RenderCommand implements Callable<Integer> {
 			"(for a folder of sequences, the folder to write them to, as NAME.svg below it)" })
 	private Path output;
 
-	@Mixin
-	private HelpOption help;
-
-	private final Console console;
-
 	RenderCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override

@@ -12,7 +12,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.Callable;
 import java.util.concurrent.ThreadLocalRandom;
 
 import org.robolanes.Sequence;
@@ -26,7 +25,6 @@ import org.robolanes.generator.TemplateHelpers;
 import org.robolanes.render.GanttChart;
 
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -40,7 +38,7 @@ import picocli.CommandLine.Parameters;
 @Command(name = "run", sortOptions = false, description = { "Generate a program for the sequence, run it here and check its run log.",
 		"Validates the sequence, generates the program (Python or C#), runs it with simulated adapters (or your own, in -o DIR),",
 		"prints its events as they happen, checks its run log against the sequence and sums up what ran in parallel." })
-final class RunCommand implements Callable<Integer> {
+final class RunCommand extends ConsoleCommand {
 
 	@Parameters(paramLabel = "FILE.lanes", description = "the sequence to run")
 	private String path;
@@ -65,16 +63,11 @@ final class RunCommand implements Callable<Integer> {
 	@Option(names = "--nominal", description = "each simulated action takes the middle of its duration range, as robolanes simulate assumes")
 	private boolean nominal;
 
-	@Mixin
-	private HelpOption help;
-
-	private final Console console;
-
 	/** The program while it runs. */
 	private volatile Process running;
 
 	RunCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override

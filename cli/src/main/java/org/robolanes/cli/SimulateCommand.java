@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.concurrent.Callable;
 import java.util.stream.Collectors;
 
 import org.robolanes.Action;
@@ -19,7 +18,6 @@ import org.robolanes.studio.files.AtomicFile;
 import org.robolanes.render.GanttChart;
 
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -29,7 +27,7 @@ import picocli.CommandLine.Parameters;
  */
 @Command(name = "simulate", sortOptions = false, description = { "Work out how long the sequence takes, before it runs.",
 		"Prints the schedule, the critical path, each action's slack, the bounds, and with --runs a Monte Carlo distribution of the makespan." })
-final class SimulateCommand implements Callable<Integer> {
+final class SimulateCommand extends ConsoleCommand {
 
 	@Parameters(paramLabel = "FILE.lanes", description = "the sequence to simulate")
 	private String path;
@@ -49,13 +47,8 @@ final class SimulateCommand implements Callable<Integer> {
 	@Option(names = "--format", paramLabel = "text|json", description = "text (the default) or JSON")
 	private OutputFormat format = OutputFormat.text;
 
-	@Mixin
-	private HelpOption help;
-
-	private final Console console;
-
 	SimulateCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override

@@ -4,19 +4,17 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.concurrent.Callable;
 
 import org.robolanes.studio.launch.StudioServer;
 import org.robolanes.studio.launch.StudioWorkspace;
 
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code robolanes studio [--port N] PATH}: the lane editor for a sequence file or a folder of them. */
 @Command(name = "studio", description = { "Open the lane editor in your browser.", "A server on 127.0.0.1 prints the URL to open; edits are saved to the .lanes files." })
-final class StudioCommand implements Callable<Integer> {
+final class StudioCommand extends ConsoleCommand {
 
 	@Parameters(paramLabel = "FILE.lanes|DIR", description = "a sequence, or a folder of them")
 	private String folderOrFile;
@@ -24,13 +22,8 @@ final class StudioCommand implements Callable<Integer> {
 	@Option(names = "--port", paramLabel = "N", description = "the port to listen on (default 0: any free port)")
 	private int port;
 
-	@Mixin
-	private HelpOption help;
-
-	private final Console console;
-
 	StudioCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override

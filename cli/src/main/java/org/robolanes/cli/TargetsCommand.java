@@ -1,9 +1,7 @@
 package org.robolanes.cli;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.Callable;
 
 import org.robolanes.generator.GenerationException;
 import org.robolanes.generator.Target;
@@ -11,29 +9,23 @@ import org.robolanes.generator.Targets;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
-import picocli.CommandLine.Option;
 
 /** {@code robolanes targets [--target-path DIR]...}: the built-in targets and those found in the target path. */
 @Command(name = "targets", description = { "List the targets code can be generated for.", "The built-in ones and those in the target path, with what each generates and how it is checked." })
-final class TargetsCommand implements Callable<Integer> {
-
-	@Option(names = "--target-path", paramLabel = "DIR", description = "a folder of targets of your own (repeatable; also $ROBOLANES_TARGET_PATH, folders separated by ':')")
-	private List<Path> targetPath = new ArrayList<>();
+final class TargetsCommand extends ConsoleCommand {
 
 	@Mixin
-	private HelpOption help;
-
-	private final Console console;
+	private TargetPathOption targetPath;
 
 	TargetsCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override
 	public Integer call() {
 		List<Target> targets = new ArrayList<>();
 		try {
-			targets.addAll(Targets.under(GenerateCommand.TargetPath.of(targetPath)));
+			targets.addAll(Targets.under(targetPath.folders()));
 		} catch (GenerationException e) {
 			throw new UsageException(e.getMessage());
 		}

@@ -2,17 +2,15 @@ package org.robolanes.cli;
 
 import java.nio.file.Path;
 import java.util.List;
-import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code robolanes validate FILE|DIR... [--format text|json]} */
 @Command(name = "validate", sortOptions = false, description = { "Check robot classes (.robotclass) and sequences (.lanes).",
 		"Prints one line per diagnostic, path:line:column: error|warning|info: message [code], sorted by file and position, then a summary." })
-final class ValidateCommand implements Callable<Integer> {
+final class ValidateCommand extends ConsoleCommand {
 
 	@Parameters(arity = "1..*", paramLabel = "FILE|DIR", description = "at least one .robotclass or .lanes file, or a folder holding them (every one under it)")
 	private List<String> paths;
@@ -20,13 +18,8 @@ final class ValidateCommand implements Callable<Integer> {
 	@Option(names = "--format", paramLabel = "text|json", description = "text (the default), or a JSON array of {file, line, column, endLine, endColumn, severity, code, message}")
 	private OutputFormat format = OutputFormat.text;
 
-	@Mixin
-	private HelpOption help;
-
-	private final Console console;
-
 	ValidateCommand(Console console) {
-		this.console = console;
+		super(console);
 	}
 
 	@Override
