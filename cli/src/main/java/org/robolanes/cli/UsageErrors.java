@@ -4,6 +4,7 @@ import java.util.Arrays;
 import java.util.Collection;
 import java.util.List;
 import java.util.stream.Collectors;
+import java.util.stream.Stream;
 
 import org.robolanes.robotclass.diagnostics.NameDistance;
 
@@ -55,7 +56,9 @@ final class UsageErrors implements IParameterExceptionHandler {
 	private static String unmatched(CommandSpec command, UnmatchedArgumentException unmatched) {
 		String argument = unmatched.getUnmatched().get(0);
 		if (unmatched.isUnknownOption()) {
-			List<String> options = command.options().stream().map(OptionSpec::longestName).toList();
+			// Its own options first, then --help (and --version).
+			List<String> options = Stream.concat(command.options().stream().filter(option -> !option.usageHelp() && !option.versionHelp()),
+					command.options().stream().filter(option -> option.usageHelp() || option.versionHelp())).map(OptionSpec::longestName).toList();
 			String typed = argument.contains("=") ? argument.substring(0, argument.indexOf('=')) : argument;
 			return "Unknown option '" + argument + "'" + (command.parent() == null ? "" : " for " + command.name()) + "." + suggestion(typed, options)
 					+ " Options: " + String.join(", ", options) + ".";
