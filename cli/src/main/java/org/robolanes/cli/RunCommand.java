@@ -154,7 +154,7 @@ final class RunCommand extends ConsoleCommand {
 		out.print(events.heading());
 		int exit = run(command, folder, events);
 		if (exit != 0) {
-			console.err().println("robolanes: the program failed: " + command.get(0) + " exited with " + exit + " (its error output is above).");
+			console.err().println("robolanes: the program failed: " + command.get(0) + " exited with " + exit + " (what it printed above says why).");
 			return ExitCode.RUN_FAILED;
 		}
 		List<String> problems = RunLogChecker.check(sequence, events.log(), runs);
