@@ -233,4 +233,50 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- The code style (releng/code-style, docs/architecture.md): with -Pcode-style the build fails on a Java
+         file that the formatter profile or the import order would change; off by default until the code
+         follows it. ./mvnw -Pcode-style formatter:format impsort:sort rewrites the files instead. -->
+    <profile>
+      <id>code-style</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>net.revelc.code.formatter</groupId>
+            <artifactId>formatter-maven-plugin</artifactId>
+            <version>2.29.0</version>
+            <configuration>
+              <configFile>${maven.multiModuleProjectDirectory}/releng/code-style/robolanes-formatter.xml</configFile>
+              <!-- Bundles keep their code in src/, plain Maven modules in src/main and src/test; src-gen/ is generated. -->
+              <directories><directory>${project.basedir}/src</directory></directories>
+              <compilerSource>21</compilerSource>
+              <compilerCompliance>21</compilerCompliance>
+              <compilerTargetPlatform>21</compilerTargetPlatform>
+              <lineEnding>KEEP</lineEnding>
+              <!-- Check every file every time: a cache of earlier verdicts would outlive a changed profile. -->
+              <skipFormattingCache>true</skipFormattingCache>
+            </configuration>
+            <executions>
+              <execution><goals><goal>validate</goal></goals></execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>net.revelc.code</groupId>
+            <artifactId>impsort-maven-plugin</artifactId>
+            <version>1.13.0</version>
+            <configuration>
+              <directories><directory>${project.basedir}/src</directory></directories>
+              <groups>java.,javax.,org.,com.,*</groups>
+              <staticGroups>*</staticGroups>
+              <compliance>21</compliance>
+            </configuration>
+            <executions>
+              <execution><goals><goal>check</goal></goals></execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>
